@@ -146,6 +146,133 @@ def _run_curves(args: argparse.Namespace) -> int:
     return 0
 
 
+def _add_run(commands: argparse._SubParsersAction) -> None:
+    """`run`: one scene end to end."""
+    parser = commands.add_parser(
+        "run",
+        help="generate, run and check one scene (a TOML file)",
+        description="Write the OpenFOAM case of SCENE, run twoPhaseEulerFoam with compliantSpheres, check.",
+    )
+    parser.add_argument("scene", type=Path, help="scene file (TOML)")
+    parser.add_argument("--case", type=Path, help="case folder (default: results/cases/<scene name>)")
+    parser.add_argument(
+        "--tolerance", type=float, default=1e-4, help="max relative error allowed (default 1e-4)"
+    )
+    parser.add_argument("--no-progress", action="store_true", help="no progress bar")
+    parser.set_defaults(handler=_run_run)
+
+
+def _run_run(args: argparse.Namespace) -> int:
+    """Handle `run`."""
+    from .harness.pipeline import run_scene
+    from .harness.scene import load_scene
+
+    scene = load_scene(args.scene)
+    case = args.case or Path("results") / "cases" / scene.name
+    outcome = run_scene(scene, case, progress=not args.no_progress, tolerance=args.tolerance)
+    seconds = ", ".join(f"{name} {value:.1f} s" for name, value in outcome.run.seconds.items())
+    print(f"{case}: {seconds}")
+    if outcome.check is None:
+        return 0
+    print(outcome.check.table())
+    return 0 if outcome.check.passed else 1
+
+
+def _add_generate(commands: argparse._SubParsersAction) -> None:
+    """`generate`: write a scene's case without running it."""
+    parser = commands.add_parser(
+        "generate",
+        help="write the OpenFOAM case of a scene (no run)",
+        description="Validate SCENE and write its twoPhaseEulerFoam case (0/, constant/, system/, scene).",
+    )
+    parser.add_argument("scene", type=Path, help="scene file (TOML)")
+    parser.add_argument("--case", type=Path, required=True, help="case folder to write (replaced if present)")
+    parser.set_defaults(handler=_run_generate)
+
+
+def _run_generate(args: argparse.Namespace) -> int:
+    """Handle `generate`."""
+    from .harness.pipeline import prepare_case
+    from .harness.scene import load_scene
+
+    scene = load_scene(args.scene)
+    print(prepare_case(scene, args.case))
+    return 0
+
+
+def _add_check(commands: argparse._SubParsersAction) -> None:
+    """`check`: a finished case against the reference."""
+    parser = commands.add_parser(
+        "check",
+        help="compare a finished case with the reference (exit 1 above tolerance)",
+        description="Per-quantity max and mean relative error of T, p, s, s/p and U against the reference.",
+    )
+    parser.add_argument("case", type=Path, help="case folder (holds scene.toml)")
+    parser.add_argument(
+        "--tolerance", type=float, default=1e-4, help="max relative error allowed (default 1e-4)"
+    )
+    parser.set_defaults(handler=_run_check)
+
+
+def _run_check(args: argparse.Namespace) -> int:
+    """Handle `check`."""
+    from .harness.check import check_case
+
+    report = check_case(args.case, args.tolerance)
+    print(report.table())
+    return 0 if report.passed else 1
+
+
+def _add_sweep(commands: argparse._SubParsersAction) -> None:
+    """`sweep`: the grid of homogeneous-shear scenes."""
+    parser = commands.add_parser(
+        "sweep",
+        help="run a grid of homogeneous-shear scenes (resumable) and report CFD against the reference",
+        description="Runs kappa* x phi points (and rigid points) concurrently; a restart reruns only "
+        "unfinished points. Writes sweep.csv, report.md and Figs 5-7 with the CFD points.",
+    )
+    parser.add_argument("--out", type=Path, default=Path("results/sweep"), help="output folder")
+    parser.add_argument(
+        "--kappa", type=_floats, default=None, help="comma-separated kappa* (default 1e1..1e11)"
+    )
+    parser.add_argument(
+        "--phi", type=_floats, default=None, help="comma-separated phi (default 0.5,0.56,0.6,0.62)"
+    )
+    parser.add_argument(
+        "--rigid-phi", type=_floats, default=None, help="phi of rigid points (default 0.5,0.56)"
+    )
+    parser.add_argument("--workers", type=int, default=None, help="concurrent runs (default: cores)")
+    parser.add_argument("--tolerance", type=float, default=1e-4, help="max relative error allowed")
+    parser.add_argument("--no-progress", action="store_true", help="no progress bar")
+    parser.set_defaults(handler=_run_sweep)
+
+
+def _run_sweep(args: argparse.Namespace) -> int:
+    """Handle `sweep`."""
+    from .harness import sweep
+
+    scenes = sweep.sweep_scenes(
+        args.kappa or sweep.DEFAULT_KAPPAS,
+        args.phi or sweep.DEFAULT_PHIS,
+        sweep.RIGID_PHIS if args.rigid_phi is None else args.rigid_phi,
+    )
+    try:
+        outcomes = sweep.run_sweep(args.out, scenes, args.workers, args.tolerance, not args.no_progress)
+    except KeyboardInterrupt:
+        print(
+            "sweep interrupted: finished points are kept; run the same command again to resume",
+            file=sys.stderr,
+        )
+        return 130
+    sweep.write_sweep_csv(outcomes, args.out / "sweep.csv")
+    figures = sweep.sweep_figures(outcomes, args.out)
+    report = sweep.write_report(outcomes, args.out, figures)
+    passed = sum(o["passed"] for o in outcomes)
+    print(f"sweep: {passed}/{len(outcomes)} points within tolerance")
+    print(f"sweep: report {report}, table {args.out / 'sweep.csv'}, figures in {args.out}")
+    return 0 if passed == len(outcomes) else 1
+
+
 def build_parser() -> argparse.ArgumentParser:
     """The argument parser with every subcommand."""
     parser = argparse.ArgumentParser(
@@ -155,6 +282,10 @@ def build_parser() -> argparse.ArgumentParser:
     commands = parser.add_subparsers(dest="command", required=True)
     _add_evaluate(commands)
     _add_curves(commands)
+    _add_generate(commands)
+    _add_run(commands)
+    _add_check(commands)
+    _add_sweep(commands)
     return parser
 
 
@@ -163,6 +294,6 @@ def main(argv: Sequence[str] | None = None) -> int:
     args = build_parser().parse_args(argv)
     try:
         return args.handler(args)
-    except (RowError, ValueError) as error:
+    except (RowError, ValueError, FileNotFoundError, RuntimeError) as error:
         print(f"compliant-spheres {args.command}: error: {error}", file=sys.stderr)
         return 2

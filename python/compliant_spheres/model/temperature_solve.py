@@ -53,32 +53,36 @@ def cubic_root(
     lower: np.ndarray,
     controls: SolveControls,
 ) -> FluctuationSolution:
-    """Root of g(x) = b x³/upper + aσ(∇·u) x − c in (lower, upper), upper = Fσu'.
+    """Root of g(x) = b x³/upper + aσ(∇·u) x − c in (lower, upper], upper = Fσu'.
 
-    g is convex with g(lower) < 0 < g(upper), so Newton from the upper end decreases
-    monotonically to the root; a step that leaves the bracket is replaced by bisection.
+    g is convex with g(lower) < 0 < g(upper), so Newton from above decreases
+    monotonically to the root. The start is `upper`, or the pure cubic's root
+    (c·upper/b)^⅓ when ∇·u ≥ 0 (nearer, and still above the root since g there is
+    aσ(∇·u)x ≥ 0). The bracket (low, high) is kept; a step leaving it is bisected.
     """
     production = coeff.production * coeff.sigma**2 * shear_rate**2
     linear = coeff.pressure * coeff.sigma * div_u
-    x = upper.astype(float).copy()
-    low = lower.astype(float).copy()
+    curvature = coeff.dissipation / upper
+    pure_cubic = np.cbrt(production * upper / coeff.dissipation)
+    x = np.where(linear >= 0.0, np.minimum(upper, pure_cubic), upper).astype(float)
+    low, high = lower.astype(float).copy(), x.copy()
     iterations = np.zeros(x.shape, dtype=np.int64)
     active = np.arange(x.size)
     for _ in range(controls.max_iterations):
         if active.size == 0:
             break
-        xa, ha, la = x[active], upper[active], low[active]
-        ca, da = production[active], linear[active]
-        residual = coeff.dissipation * xa**3 / ha + da * xa - ca
-        slope = 3.0 * coeff.dissipation * xa**2 / ha + da
+        xa, ca, da, ka = x[active], production[active], linear[active], curvature[active]
+        residual = (ka * xa * xa + da) * xa - ca
+        high[active] = np.where(residual > 0.0, xa, high[active])
+        low[active] = np.where(residual < 0.0, xa, low[active])
+        slope = 3.0 * ka * xa * xa + da
         with np.errstate(divide="ignore", invalid="ignore"):
-            step = residual / slope
-        trial = xa - step
-        outside = ~(trial > la) | ~np.isfinite(trial) | (trial > xa)
-        trial = np.where(outside, 0.5 * (la + xa), trial)
-        # A residual ≤ 0 means x is the root to round-off (iterates approach it from above).
-        done = (np.abs(xa - trial) <= controls.tolerance * trial) | (residual <= 0.0)
-        x[active] = np.where(residual <= 0.0, xa, trial)
+            trial = xa - residual / slope
+        inside = (trial >= low[active]) & (trial <= high[active])  # False for NaN too
+        trial = np.where(inside, trial, 0.5 * (low[active] + high[active]))
+        trial = np.where(residual == 0.0, xa, trial)
+        done = (np.abs(trial - xa) <= controls.tolerance * trial) | (residual == 0.0)
+        x[active] = trial
         iterations[active] += 1
         active = active[~done]
     return FluctuationSolution(x, iterations)

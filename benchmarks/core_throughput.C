@@ -1,0 +1,91 @@
+/*---------------------------------------------------------------------------*\
+    core_throughput
+        States per second of compliantSpheres::Model::evaluate on one core:
+        1e6 states of the full model (default closures), phi uniform in
+        [0, 0.7) (collisional and jammed), u' in [0.1, 100] 1/s, once in simple
+        shear (div(u) = 0, closed-form T) and once with div(u) != 0 (uniform in
+        [-10, 10] 1/s: quadratic or bracketed-Newton cubic T solve).  Each
+        figure is the median of 5 repeats.  Build and run: core_throughput.sh
+\*---------------------------------------------------------------------------*/
+
+#include "compliantSpheres.H"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <random>
+#include <vector>
+
+namespace
+{
+
+double statesPerSecond
+(
+    const compliantSpheres::Model& model,
+    const std::vector<double>& phi,
+    const std::vector<double>& shearRate,
+    const std::vector<double>& divU,
+    double& checksum
+)
+{
+    const std::size_t n = phi.size();
+    const auto start = std::chrono::steady_clock::now();
+    double sum = 0;
+    for (std::size_t i = 0; i < n; ++i)
+    {
+        const compliantSpheres::Result r = model.evaluate(phi[i], shearRate[i], divU[i]);
+        sum += r.T + r.p + r.s + r.pPrime + r.nu;   // keep every output alive
+    }
+    const auto stop = std::chrono::steady_clock::now();
+    checksum += sum;
+    return static_cast<double>(n)/std::chrono::duration<double>(stop - start).count();
+}
+
+double median(std::vector<double> values)
+{
+    std::sort(values.begin(), values.end());
+    return values[values.size()/2];
+}
+
+} // End anonymous namespace
+
+
+int main()
+{
+    using namespace compliantSpheres;
+
+    Material material;
+    material.sigma = 1e-3;
+    material.rhoP = 2500;
+    material.e = 0.7;
+    material.mu = 0.5;
+    material.kn = 1e4;
+    const Model model(material, Effects::all());
+
+    const std::size_t n = 1000000;
+    std::mt19937_64 random(12345);
+    std::uniform_real_distribution<double> volumeFraction(0, 0.7);
+    std::uniform_real_distribution<double> logShearRate(-1, 2);
+    std::uniform_real_distribution<double> divergence(-10, 10);
+    std::vector<double> phi(n), shearRate(n), zero(n, 0.0), divU(n);
+    for (std::size_t i = 0; i < n; ++i)
+    {
+        phi[i] = volumeFraction(random);
+        shearRate[i] = std::pow(10.0, logShearRate(random));
+        divU[i] = divergence(random);
+    }
+
+    double checksum = 0;
+    std::vector<double> simpleShear, compressible;
+    for (int repeat = 0; repeat < 5; ++repeat)
+    {
+        simpleShear.push_back(statesPerSecond(model, phi, shearRate, zero, checksum));
+        compressible.push_back(statesPerSecond(model, phi, shearRate, divU, checksum));
+    }
+    std::printf("compliantSpheres C++ core, %zu states, median of 5 repeats, 1 core\n", n);
+    std::printf("simple shear (div(u) = 0):  %.3g states/s\n", median(simpleShear));
+    std::printf("div(u) != 0 (T solve):      %.3g states/s\n", median(compressible));
+    std::printf("(checksum %.6g)\n", checksum);
+    return 0;
+}

@@ -1,0 +1,1 @@
+"""The harness: scene → plan → OpenFOAM case → run → fields → check → report."""

@@ -1,0 +1,251 @@
+"""A scene: what the user wants to simulate, read from a small TOML file and validated.
+
+Every key is known (an unknown one is an error naming it) and every value is checked
+before any case is written.
+"""
+
+from __future__ import annotations
+
+import math
+import tomllib
+from dataclasses import dataclass, field, fields
+from pathlib import Path
+from typing import Any
+
+from ..model import Closures, CompliantSpheres, Effects, Limiters, Material, SolveControls
+
+SCENE_KINDS: tuple[str, ...] = ("homogeneousShear",)
+
+
+@dataclass(frozen=True)
+class Flow:
+    """Plane Couette flow: uniform φ between walls `gap` apart, the top one at `wall_velocity`."""
+
+    phi: float = 0.55
+    wall_velocity: float = 0.1  # m/s
+    gap: float = 0.01  # m
+
+    @property
+    def shear_rate(self) -> float:
+        """u' = U/H of the linear profile."""
+        return self.wall_velocity / self.gap
+
+
+@dataclass(frozen=True)
+class Fluid:
+    """The interstitial gas: air as a perfect gas (1e5 Pa, 300 K: ρ ≈ 1.16 kg/m³).
+
+    A compressible gas is what makes twoPhaseEulerFoam's pressure equation regular in a
+    closed box: its pEqn sets no reference level, the gas's ψ ∂p/∂t term does.
+    """
+
+    mu: float = 1.84e-5  # dynamic viscosity, Pa s
+    molecular_weight: float = 28.9  # kg/kmol
+
+
+@dataclass(frozen=True)
+class Mesh:
+    """Cells across the gap and along the (periodic) flow direction."""
+
+    cells_across: int = 20
+    cells_along: int = 4
+
+
+@dataclass(frozen=True)
+class Numerics:
+    """Time step, end time and output of the run."""
+
+    delta_t: float = 1e-4  # s
+    end_time: float = 0.01  # s
+    write_interval: float | None = None  # s; default: end_time
+
+
+@dataclass(frozen=True)
+class Parallel:
+    """MPI ranks (1: serial)."""
+
+    ranks: int = 1
+
+
+@dataclass(frozen=True)
+class ModelOptions:
+    """Effects, closures, limiters and T-solve controls of the particle model."""
+
+    effects: str = "all"
+    radial: str = "seed"
+    restitution: str = "JenkinsZhang2002"
+    nu_max: float = 1e3
+    rcp_gap: float = 1e-4
+    phic_gap: float = 1e-3
+    tolerance: float = 1e-14
+    max_iterations: int = 100
+
+
+@dataclass(frozen=True)
+class Scene:
+    """Everything a run needs, validated."""
+
+    name: str
+    kind: str
+    material: Material
+    model: ModelOptions = field(default_factory=ModelOptions)
+    flow: Flow = field(default_factory=Flow)
+    fluid: Fluid = field(default_factory=Fluid)
+    mesh: Mesh = field(default_factory=Mesh)
+    numerics: Numerics = field(default_factory=Numerics)
+    parallel: Parallel = field(default_factory=Parallel)
+
+    def reference(self, strict: bool = False) -> CompliantSpheres:
+        """The Python reference model of this scene (CFD mode: rigid spheres limited, ν capped)."""
+        limiters = Limiters(
+            rcp_gap=self.model.rcp_gap,
+            phic_gap=self.model.phic_gap,
+            nu_max=self.model.nu_max,
+            limit_rigid=True,
+            strict=strict,
+        )
+        closures = Closures(self.model.radial, self.model.restitution)
+        controls = SolveControls(self.model.tolerance, self.model.max_iterations)
+        return CompliantSpheres(self.material, self.model.effects, closures, limiters, controls)
+
+    @property
+    def kappa_star(self) -> float | None:
+        """κ* = kn/(ρp σ³ u'²) at the scene's shear rate."""
+        if not self.material.has_stiffness:
+            return None
+        m = self.material
+        return m.stiffness / (m.rho_p * m.sigma**3 * self.flow.shear_rate**2)
+
+
+SECTIONS: dict[str, type] = {
+    "model": ModelOptions,
+    "flow": Flow,
+    "fluid": Fluid,
+    "mesh": Mesh,
+    "numerics": Numerics,
+    "parallel": Parallel,
+}
+MATERIAL_KEYS = ("sigma", "rho_p", "e", "mu", "beta0", "kn", "youngs_modulus", "kappa_star", "phic")
+
+
+def _typed(section: str, key: str, value: Any, annotation: str) -> Any:
+    """Check a value against a dataclass field's annotation (int, float, str, optional float)."""
+    name = f"{section}.{key}"
+    if annotation == "int":
+        if isinstance(value, bool) or not isinstance(value, int):
+            raise ValueError(f"{name} = {value!r} must be an integer")
+        return value
+    if annotation in ("float", "float | None"):
+        if value is None and annotation == "float | None":
+            return None
+        if isinstance(value, bool) or not isinstance(value, int | float) or not math.isfinite(value):
+            raise ValueError(f"{name} = {value!r} must be a finite number")
+        return float(value)
+    if not isinstance(value, str):
+        raise ValueError(f"{name} = {value!r} must be a string")
+    return value
+
+
+def _section(raw: dict[str, Any], section: str, cls: type) -> Any:
+    """Build one section's dataclass, rejecting unknown keys and wrong types."""
+    values = raw.get(section, {})
+    if not isinstance(values, dict):
+        raise ValueError(f"[{section}] must be a table")
+    known = {f.name: f for f in fields(cls)}
+    for key in values:
+        if key not in known:
+            raise ValueError(f"unknown key {section}.{key}; known: {', '.join(known)}")
+    typed = {key: _typed(section, key, value, str(known[key].type)) for key, value in values.items()}
+    return cls(**typed)
+
+
+def _positive(name: str, value: float | None, strictly: bool = True) -> None:
+    """Raise unless value > 0 (or ≥ 0)."""
+    if value is not None and not (value > 0 if strictly else value >= 0):
+        raise ValueError(f"{name} = {value!r} is out of range; admissible: {'> 0' if strictly else '>= 0'}")
+
+
+def _check_ranges(flow: Flow, fluid: Fluid, mesh: Mesh, numerics: Numerics, parallel: Parallel) -> None:
+    """The geometric, fluid and numerical ranges."""
+    if not 0.0 <= flow.phi < 1.0:
+        raise ValueError(f"flow.phi = {flow.phi!r} is out of range; admissible: 0 <= phi < 1")
+    _positive("flow.wall_velocity", flow.wall_velocity, strictly=False)
+    _positive("flow.gap", flow.gap)
+    _positive("fluid.mu", fluid.mu)
+    _positive("fluid.molecular_weight", fluid.molecular_weight)
+    if not 2 <= mesh.cells_across <= 100000:
+        raise ValueError(f"mesh.cells_across = {mesh.cells_across} is out of range; admissible: 2..100000")
+    if not 1 <= mesh.cells_along <= 100000:
+        raise ValueError(f"mesh.cells_along = {mesh.cells_along} is out of range; admissible: 1..100000")
+    _positive("numerics.delta_t", numerics.delta_t)
+    _positive("numerics.end_time", numerics.end_time)
+    _positive("numerics.write_interval", numerics.write_interval)
+    if numerics.delta_t > numerics.end_time:
+        raise ValueError(f"numerics.delta_t = {numerics.delta_t} is out of range; admissible: <= end_time")
+    if not 1 <= parallel.ranks <= mesh.cells_across:
+        raise ValueError(f"parallel.ranks = {parallel.ranks} is out of range; admissible: 1..cells_across")
+
+
+def _material(raw: dict[str, Any], shear_rate: float) -> Material:
+    """The [material] table; `kappa_star` is turned into kn at the scene's shear rate."""
+    values = dict(raw.get("material", {}))
+    for key in values:
+        if key not in MATERIAL_KEYS:
+            raise ValueError(f"unknown key material.{key}; known: {', '.join(MATERIAL_KEYS)}")
+    for key, value in values.items():
+        _typed("material", key, value, "float")
+    missing = [key for key in ("sigma", "rho_p", "e", "mu") if key not in values]
+    if missing:
+        raise ValueError(f"missing key(s) material.{', material.'.join(missing)}")
+    kappa = values.pop("kappa_star", None)
+    if kappa is not None:
+        if "kn" in values or "youngs_modulus" in values:
+            raise ValueError("material.kappa_star = … replaces kn and youngs_modulus; give only one")
+        _positive("material.kappa_star", kappa)
+        if shear_rate <= 0:
+            raise ValueError("material.kappa_star needs flow.wall_velocity > 0")
+        values["kn"] = kappa * values["rho_p"] * values["sigma"] ** 3 * shear_rate**2
+    try:
+        return Material(**{key: float(value) for key, value in values.items()})
+    except ValueError as error:
+        raise ValueError(f"material.{error}") from None
+
+
+def scene_from_dict(raw: dict[str, Any], default_name: str = "scene") -> Scene:
+    """Validate a parsed TOML document into a Scene (raises ValueError naming the key)."""
+    known = {"scene", "material", *SECTIONS}
+    for key in raw:
+        if key not in known:
+            raise ValueError(f"unknown section [{key}]; known: {', '.join(sorted(known))}")
+    header = raw.get("scene", {})
+    for key in header:
+        if key not in ("name", "kind"):
+            raise ValueError(f"unknown key scene.{key}; known: name, kind")
+    kind = header.get("kind", "homogeneousShear")
+    if kind not in SCENE_KINDS:
+        raise ValueError(f"scene.kind = {kind!r} is out of range; admissible: {', '.join(SCENE_KINDS)}")
+    parts = {section: _section(raw, section, cls) for section, cls in SECTIONS.items()}
+    _check_ranges(parts["flow"], parts["fluid"], parts["mesh"], parts["numerics"], parts["parallel"])
+    material = _material(raw, parts["flow"].shear_rate)
+    scene = Scene(name=str(header.get("name", default_name)), kind=kind, material=material, **parts)
+    try:
+        Effects.parse(scene.model.effects)
+        scene.reference()  # every model rule of MODEL.md, before any case is written
+    except ValueError as error:
+        name = str(error).split(" ", 1)[0]
+        section = "material" if name in (*MATERIAL_KEYS, "epsilon") else "model"
+        raise ValueError(f"{section}.{error}") from None
+    return scene
+
+
+def load_scene(path: Path) -> Scene:
+    """Read and validate a scene file."""
+    path = Path(path)
+    try:
+        raw = tomllib.loads(path.read_text())
+    except tomllib.TOMLDecodeError as error:
+        raise ValueError(f"{path}: not valid TOML: {error}") from None
+    try:
+        return scene_from_dict(raw, default_name=path.stem)
+    except ValueError as error:
+        raise ValueError(f"{path}: {error}") from None

@@ -1,0 +1,215 @@
+"""A grid of homogeneous-shear scenes across both regimes and κ* = 1e1 … 1e11.
+
+Points run concurrently (up to the cores available). Each finished point leaves
+`outcome.json` in its case folder, written atomically after its check; a restarted sweep
+skips those and reruns only the points that had not finished, so an interrupted sweep
+loses nothing and repeats nothing. The report is rebuilt from the outcome files.
+"""
+
+from __future__ import annotations
+
+import csv
+import json
+import os
+import shutil
+import signal
+import tempfile
+from collections.abc import Sequence
+from concurrent.futures import FIRST_COMPLETED, ThreadPoolExecutor, wait
+from dataclasses import replace
+from pathlib import Path
+
+from tqdm import tqdm
+
+from ..model import Material
+from .pipeline import run_scene
+from .read import read_fields
+from .run import terminate_all
+from .scene import Flow, ModelOptions, Numerics, Scene
+
+DEFAULT_KAPPAS: tuple[float, ...] = (1e1, 1e3, 1e5, 1e7, 1e9, 1e11)
+DEFAULT_PHIS: tuple[float, ...] = (0.50, 0.56, 0.60, 0.62)
+RIGID_PHIS: tuple[float, ...] = (0.50, 0.56)
+OUTCOME = "outcome.json"
+RIGID = "pairDistribution+friction+correlation"
+
+
+def base_scene() -> Scene:
+    """The sweep's material and flow: 1 mm beads, ρp = 2500, e = 0.7, μ = 0.5, u' = 10/s."""
+    material = Material(sigma=1e-3, rho_p=2500.0, e=0.7, mu=0.5, kn=1.0)
+    # nuMax high enough that no point is capped (κ* = 1e11 at φ = 0.62 needs ν ≈ 1e4 m²/s).
+    return Scene(
+        name="sweep",
+        kind="homogeneousShear",
+        material=material,
+        model=ModelOptions(nu_max=1e6),
+        flow=Flow(phi=0.5, wall_velocity=0.1, gap=0.01),
+        numerics=Numerics(delta_t=1e-4, end_time=0.005),
+    )
+
+
+def point_name(kappa: float | None, phi: float) -> str:
+    """A folder name per point, e.g. k1e+05_phi0.600 or rigid_phi0.500."""
+    return f"{'rigid' if kappa is None else f'k{kappa:.0e}'}_phi{phi:.3f}"
+
+
+def sweep_scenes(
+    kappas: Sequence[float] = DEFAULT_KAPPAS,
+    phis: Sequence[float] = DEFAULT_PHIS,
+    rigid_phis: Sequence[float] = RIGID_PHIS,
+    base: Scene | None = None,
+) -> list[Scene]:
+    """Every point of the grid as a Scene (κ* turned into kn at the base shear rate)."""
+    base = base or base_scene()
+    m, rate = base.material, base.flow.shear_rate
+    scenes = []
+    for kappa in kappas:
+        for phi in phis:
+            material = replace(m, kn=kappa * m.rho_p * m.sigma**3 * rate**2)
+            scenes.append(
+                replace(
+                    base, name=point_name(kappa, phi), material=material, flow=replace(base.flow, phi=phi)
+                )
+            )
+    for phi in rigid_phis:
+        scenes.append(
+            replace(
+                base,
+                name=point_name(None, phi),
+                material=replace(m, kn=None),
+                model=replace(base.model, effects=RIGID),
+                flow=replace(base.flow, phi=phi),
+            )
+        )
+    return scenes
+
+
+def _write_json_atomically(path: Path, record: dict) -> None:
+    """Write JSON via a temporary file and rename (a point is finished only once it is there)."""
+    with tempfile.NamedTemporaryFile("w", dir=path.parent, delete=False, suffix=".tmp") as handle:
+        json.dump(record, handle, indent=1)
+    os.replace(handle.name, path)
+
+
+def run_point(scene: Scene, case: Path, tolerance: float) -> dict:
+    """Run and check one point; record the outcome beside its case."""
+    outcome = run_scene(scene, case, tolerance=tolerance)
+    fields = read_fields(case)
+    assert outcome.check is not None
+    rate, m = scene.flow.shear_rate, scene.material
+    scale = m.rho_p * m.sigma**2 * rate**2
+    shear_stress = float((m.rho_p * fields.alpha * fields.nut * rate).mean())
+    record = {
+        "name": scene.name,
+        "kappa_star": scene.kappa_star if m.has_stiffness else None,
+        "phi": scene.flow.phi,
+        "regime": outcome.check.regime,
+        "passed": outcome.check.passed,
+        "p_star": float(fields.p.mean()) / scale,
+        "s_star": shear_stress / scale,
+        "ratio": shear_stress / float(fields.p.mean()),
+        "T_star": float(fields.T.mean()) / (m.sigma * rate) ** 2,
+        "seconds": sum(outcome.run.seconds.values()),
+        **{f"{e.quantity}_max_error": e.max_error for e in outcome.check.errors},
+    }
+    _write_json_atomically(case / OUTCOME, record)
+    return record
+
+
+def finished(case: Path) -> dict | None:
+    """The outcome of a finished point, None if it has not finished."""
+    try:
+        return json.loads((case / OUTCOME).read_text())
+    except (FileNotFoundError, json.JSONDecodeError):
+        return None
+
+
+def _raise_interrupt(signum: int, frame: object) -> None:
+    """SIGTERM behaves like Ctrl-C: stop the children, keep what is finished."""
+    raise KeyboardInterrupt
+
+
+def run_sweep(
+    out: Path,
+    scenes: Sequence[Scene],
+    workers: int | None = None,
+    tolerance: float = 1e-4,
+    progress: bool = True,
+) -> list[dict]:
+    """Run every unfinished point (concurrently) and return all outcomes, in grid order."""
+    points = Path(out) / "points"
+    points.mkdir(parents=True, exist_ok=True)
+    todo = [s for s in scenes if finished(points / s.name) is None]
+    for scene in todo:  # a point that had started but not finished is rerun from scratch
+        shutil.rmtree(points / scene.name, ignore_errors=True)
+    workers = workers or os.cpu_count() or 1
+    previous = signal.signal(signal.SIGTERM, _raise_interrupt)
+    bar = tqdm(
+        total=len(scenes), initial=len(scenes) - len(todo), desc="sweep", unit="point", disable=not progress
+    )
+    try:
+        with ThreadPoolExecutor(max_workers=workers) as pool:
+            pending = {pool.submit(run_point, s, points / s.name, tolerance) for s in todo}
+            try:
+                while pending:
+                    done, pending = wait(pending, timeout=0.5, return_when=FIRST_COMPLETED)
+                    for future in done:
+                        future.result()
+                        bar.update(1)
+            except BaseException:
+                for future in pending:
+                    future.cancel()
+                terminate_all()
+                raise
+    finally:
+        bar.close()
+        signal.signal(signal.SIGTERM, previous)
+    return [finished(points / s.name) for s in scenes]
+
+
+def write_sweep_csv(outcomes: Sequence[dict], path: Path) -> None:
+    """All points in one table."""
+    columns = list(outcomes[0])
+    with open(path, "w", newline="") as handle:
+        writer = csv.DictWriter(handle, fieldnames=columns)
+        writer.writeheader()
+        writer.writerows(outcomes)
+
+
+def write_report(outcomes: Sequence[dict], out: Path, figures: Sequence[Path]) -> Path:
+    """A short markdown report: the table of errors and the figures."""
+    lines = [
+        "# Homogeneous-shear sweep: twoPhaseEulerFoam + compliantSpheres against the reference",
+        "",
+        f"{len(outcomes)} points, {sum(o['passed'] for o in outcomes)} within tolerance.",
+        "",
+        "| point | κ* | φ | regime | max rel. error T | p | s | s/p | U | wall time (s) |",
+        "|---|---|---|---|---|---|---|---|---|---|",
+    ]
+    for o in outcomes:
+        kappa = "rigid" if o["kappa_star"] is None else f"{o['kappa_star']:.0e}"
+        lines.append(
+            f"| {o['name']} | {kappa} | {o['phi']:.3f} | {o['regime']} | {o['T_max_error']:.1e} | "
+            f"{o['p_max_error']:.1e} | {o['s_max_error']:.1e} | {o['ratio_max_error']:.1e} | "
+            f"{o['U_max_error']:.1e} | {o['seconds']:.1f} |"
+        )
+    lines += ["", *[f"![{f.stem}]({f.name})" for f in figures], ""]
+    path = Path(out) / "report.md"
+    path.write_text("\n".join(lines))
+    return path
+
+
+def sweep_figures(outcomes: Sequence[dict], out: Path, e: float = 0.7, mu: float = 0.5) -> list[Path]:
+    """Figs 5–7 of the reference with the CFD points drawn over them."""
+    from ..curves import compute_curves
+    from ..model import critical_volume_fraction
+    from ..plots import plot_curves
+
+    kappas = sorted({o["kappa_star"] for o in outcomes if o["kappa_star"] is not None})
+    curves = compute_curves(e, mu, kappas)
+    points = {
+        q: [(o["phi"], o[q], "twoPhaseEulerFoam") for o in outcomes] for q in ("p_star", "s_star", "ratio")
+    }
+    return plot_curves(
+        curves, critical_volume_fraction(mu), out, f"CFD points over the reference, e = {e}, μ = {mu}", points
+    )

@@ -1,0 +1,368 @@
+/*---------------------------------------------------------------------------*\
+    Model
+        The compliant-sphere rheology of Jenkins & Berzi for one material,
+        one set of effects and closures (MODEL.md).  The constructor
+        validates every input (throws InputError naming the parameter) and
+        precomputes the per-material constants, so that evaluate() is a
+        handful of arithmetic operations per state and allocates nothing:
+
+            compliantSpheres::Material material;
+            material.sigma = 1e-3; material.rhoP = 2500; material.e = 0.7;
+            material.mu = 0.5; material.kn = 1e5;
+            const compliantSpheres::Model model
+            (
+                material, compliantSpheres::Effects::all()
+            );
+            const compliantSpheres::Result result =
+                model.evaluate(0.58, 100.0, 0.0);   // phi, u' [1/s], div(u) [1/s]
+
+        Conventions shared with the Python reference: docs/model-notes.md.
+\*---------------------------------------------------------------------------*/
+
+#ifndef compliantSpheres_Model_H
+#define compliantSpheres_Model_H
+
+#include "Closures.H"
+#include "Constants.H"
+#include "ContactDuration.H"
+#include "CorrelationLength.H"
+#include "CriticalVolumeFraction.H"
+#include "Effects.H"
+#include "EffectiveRestitution.H"
+#include "InputError.H"
+#include "Limiters.H"
+#include "Material.H"
+#include "PairCorrection.H"
+#include "RadialDistribution.H"
+#include "Regime.H"
+#include "Result.H"
+#include "SolveControls.H"
+#include "Stresses.H"
+#include "TemperatureSolve.H"
+
+#include <cmath>
+#include <limits>
+
+namespace compliantSpheres
+{
+
+class Model
+{
+    // Inputs, as given (validated)
+
+        Material material_;
+        Effects effects_;
+        Closures closures_;
+        Limiters limiters_;
+        SolveControls controls_;
+
+    // Per-material constants (docs/model-notes.md "Notation")
+
+        double youngsModulus_;            // E (NaN without stiffness)
+        double stiffness_;                // kn (NaN without stiffness)
+        double pairCorrection_;           // J
+        double epsilon_;                  // eps
+        double phic_;                     // phic
+        double contactDuration_;          // tauc (0 rigid)
+        double temperatureCoefficient_;   // A
+        double sqrtTemperatureCoefficient_;
+        double correlationSlope_;         // (26/15)(1 - eps)
+        double production_;               // J/15
+        double compressionPerDivergence_; // a sigma, a = (1+eps) sqrt(pi)/12
+        double dissipation_;              // b = (1 - eps^2)/2
+        double rcpLimit_;                 // 0.64 - rcpGap
+        double rigidLimit_;               // phic - phicGap
+        StressCoefficients stress_;
+
+    // Initialisation helpers (the validated inputs in, one constant out)
+
+        static const Material& checked
+        (
+            const Material& material,
+            const Effects& effects,
+            const Closures& closures,
+            const Limiters& limiters,
+            const SolveControls& controls
+        )
+        {
+            material.check(effects);
+            effects.check();
+            closures.check();
+            limiters.check();
+            controls.check();
+            return material;
+        }
+
+        static double epsilonOf
+        (
+            const Material& m,
+            const Effects& effects,
+            const Closures& closures
+        )
+        {
+            if (!effects.friction) return m.e;                  // effect off: eps = e
+            const double epsilon =
+                compliantSpheres::effectiveRestitution
+                (
+                    closures.restitution, m.e, m.mu, m.beta0
+                );
+            checkEffectiveRestitution(epsilon, m.e, m.mu, m.beta0);
+            return epsilon;
+        }
+
+        static double phicOf(const Material& m, const Effects& effects)
+        {
+            if (m.hasCriticalVolumeFraction()) return m.phic;   // the user's phic
+            if (effects.friction) return compliantSpheres::criticalVolumeFraction(m.mu);
+            return frictionlessCriticalVolumeFraction;          // phic(0)
+        }
+
+        static double youngsModulusOf(const Material& m)
+        {
+            if (!m.hasStiffness()) return std::numeric_limits<double>::quiet_NaN();
+            return m.resolvedYoungsModulus();
+        }
+
+public:
+
+    Model
+    (
+        const Material& material,
+        const Effects& effects,
+        const Closures& closures = Closures(),
+        const Limiters& limiters = Limiters(),
+        const SolveControls& controls = SolveControls()
+    )
+    :
+        material_(checked(material, effects, closures, limiters, controls)),
+        effects_(effects),
+        closures_(closures),
+        limiters_(limiters),
+        controls_(controls),
+        youngsModulus_(youngsModulusOf(material)),
+        stiffness_
+        (
+            material.hasStiffness()
+          ? material.resolvedStiffness()
+          : std::numeric_limits<double>::quiet_NaN()
+        ),
+        pairCorrection_
+        (
+            compliantSpheres::pairCorrection(material.e, effects.pairDistribution)
+        ),
+        epsilon_(epsilonOf(material, effects, closures)),
+        phic_(phicOf(material, effects)),
+        contactDuration_
+        (
+            effects.compliance
+          ? compliantSpheres::contactDuration(material.sigma, material.rhoP, youngsModulus_)  // eq. 38
+          : 0
+        ),
+        temperatureCoefficient_
+        (
+            compliantSpheres::temperatureCoefficient(pairCorrection_, epsilon_)
+        ),
+        sqrtTemperatureCoefficient_(std::sqrt(temperatureCoefficient_)),
+        correlationSlope_(compliantSpheres::correlationSlope(epsilon_)),
+        production_(pairCorrection_/15),
+        compressionPerDivergence_
+        (
+            (1 + epsilon_)*constants::sqrtPi/12*material.sigma
+        ),
+        dissipation_(0.5*(1 - epsilon_*epsilon_)),
+        rcpLimit_(constants::randomClosePacking - limiters.rcpGap),
+        rigidLimit_(phic_ - limiters.phicGap),
+        stress_
+        (
+            material.rhoP, material.sigma, epsilon_, pairCorrection_, phic_,
+            contactDuration_, youngsModulus_, effects.contactNetwork
+        )
+    {}
+
+
+    // Access
+
+        const Material& material() const { return material_; }
+        const Effects& effects() const { return effects_; }
+        const Closures& closures() const { return closures_; }
+        const Limiters& limiters() const { return limiters_; }
+        const SolveControls& solveControls() const { return controls_; }
+
+        //- phic: the user's, phic(mu) with friction, else phic(0)
+        double criticalVolumeFraction() const { return phic_; }
+
+        //- eps (e with friction off)
+        double effectiveRestitution() const { return epsilon_; }
+
+        //- J
+        double pairCorrection() const { return pairCorrection_; }
+
+        //- tauc (0 with compliance off)
+        double contactDuration() const { return contactDuration_; }
+
+        //- E (NaN if neither kn nor E was given)
+        double youngsModulus() const { return youngsModulus_; }
+
+        //- kn (NaN if neither kn nor E was given)
+        double contactStiffness() const { return stiffness_; }
+
+        //- A = 2J/(15(1 - eps^2))
+        double temperatureCoefficient() const { return temperatureCoefficient_; }
+
+        //- c_eta = 4J/(5 sqrt(pi)(1+eps)); s/p = c_eta sigma u'/T^(1/2)
+        double stressRatioFactor() const { return stress_.stressRatio; }
+
+        //- B at phi (with the rcp limiter; 1 with correlation off)
+        double correlationBracket(double phi) const
+        {
+            if (!effects_.correlation) return 1;
+            return compliantSpheres::correlationBracket
+            (
+                phi > rcpLimit_ ? rcpLimit_ : phi, correlationSlope_
+            );
+        }
+
+
+    // Evaluation
+
+        //- T, p, s, s/p, L, regime, f, pPrime, nu at (phi, u', div(u)).
+        //  Throws InputError for phi outside [0, 1), u' < 0 or not finite,
+        //  div(u) not finite; rigid spheres at phi >= phic give regime
+        //  inadmissible and NaN outputs unless limiters.limitRigid.
+        Result evaluate(double phi, double shearRate, double divU = 0) const
+        {
+            if (!(phi >= 0 && phi < 1))
+            {
+                throwInputError("phi", phi, "0 <= phi < 1");
+            }
+            if (!(shearRate >= 0 && shearRate <= std::numeric_limits<double>::max()))
+            {
+                throwInputError("shearRate", shearRate, "0 <= shearRate < inf [1/s]");
+            }
+            if (!(std::fabs(divU) <= std::numeric_limits<double>::max()))
+            {
+                throwInputError("divU", divU, "finite [1/s]");
+            }
+
+            const bool dense = phi >= phic_;
+            const bool compliant = effects_.compliance;
+            if (dense && !compliant && !limiters_.limitRigid)
+            {
+                return Result::inadmissible();                  // MODEL.md: outside the theory
+            }
+
+            Result result;
+            result.rcpLimited = false;
+            result.rigidLimited = false;
+            result.nuCapped = false;
+            result.iterations = 0;
+
+            // B at phi_B = min(phi, 0.64 - rcpGap) (docs/model-notes.md "Limiters")
+            double bracket = 1;
+            if (effects_.correlation)
+            {
+                double phiB = phi;
+                if (phi > rcpLimit_)
+                {
+                    phiB = rcpLimit_;
+                    result.rcpLimited = true;
+                }
+                bracket = compliantSpheres::correlationBracket(phiB, correlationSlope_);
+            }
+
+            // T (MODEL.md "The local T solve")
+            const double sigma = material_.sigma;
+            const double sigmaShearRate = sigma*shearRate;
+            double x;                 // T^(1/2)
+            double fluctuationRatio;  // r = sigma u'/T^(1/2)
+            double lengthRatio;       // L/sigma
+            if (divU == 0)
+            {
+                // Simple shear: T = A B (sigma u')^2, L = B sigma, r = (A B)^(-1/2)
+                const double coefficient = temperatureCoefficient_*bracket;
+                const double rootCoefficient = std::sqrt(coefficient);
+                result.T = simpleShearTemperature
+                (
+                    temperatureCoefficient_, bracket, sigmaShearRate
+                );
+                x = rootCoefficient*sigmaShearRate;
+                fluctuationRatio = 1/rootCoefficient;
+                lengthRatio = bracket;
+            }
+            else
+            {
+                const double correlationScale =
+                    effects_.correlation
+                  ? correlationFactor(sqrtTemperatureCoefficient_, bracket)*sigmaShearRate
+                  : 0;                                            // F sigma u'
+                const TemperatureSolution solution = solveFluctuationVelocity
+                (
+                    production_*sigmaShearRate*sigmaShearRate,    // c
+                    compressionPerDivergence_*divU,               // a sigma div(u)
+                    dissipation_,                                 // b
+                    correlationScale,
+                    controls_
+                );
+                x = solution.fluctuationVelocity;
+                result.T = x*x;
+                result.iterations = solution.iterations;
+                if (x > 0)
+                {
+                    fluctuationRatio = sigmaShearRate/x;
+                    lengthRatio = solution.lengthRatio;
+                }
+                else
+                {
+                    // u' = 0, div(u) > 0: r is its simple-shear limit (A B)^(-1/2),
+                    // and L/sigma = max(1, F r) = B (docs/model-notes.md 5.)
+                    fluctuationRatio = 1/std::sqrt(temperatureCoefficient_*bracket);
+                    lengthRatio = bracket;
+                }
+            }
+            result.L = lengthRatio*sigma;
+            result.ratio = stress_.stressRatio*fluctuationRatio;   // s/p = eta, every regime
+
+            // Stresses (MODEL.md "Stresses and dissipation")
+            Stresses stresses;
+            if (dense && compliant)
+            {
+                result.regime = Regime::jammed;
+                stresses = jammedStresses
+                (
+                    stress_, phi, shearRate, x, fluctuationRatio
+                );
+            }
+            else
+            {
+                result.regime = Regime::collisional;
+                double phiG = phi;
+                if (!compliant && limiters_.limitRigid && phi > rigidLimit_)
+                {
+                    // CFD mode: rigid spheres, g0 at phic - phicGap
+                    phiG = rigidLimit_;
+                    result.rigidLimited = true;
+                }
+                stresses = collisionalStresses
+                (
+                    stress_, phi, shearRate, x,
+                    g0(closures_.radial, phiG, phic_),
+                    g0Prime(closures_.radial, phiG, phic_)
+                );
+            }
+            result.p = stresses.p;
+            result.s = stresses.s;
+            result.collisionFrequency = stresses.collisionFrequency;
+            result.pPrime = stresses.pPrime;
+            result.nu = stresses.nu;
+            if (result.nu > limiters_.nuMax)
+            {
+                result.nu = limiters_.nuMax;
+                result.nuCapped = true;
+            }
+            return result;
+        }
+};
+
+} // End namespace compliantSpheres
+
+#endif

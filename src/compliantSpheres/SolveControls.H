@@ -1,0 +1,41 @@
+/*---------------------------------------------------------------------------*\
+    SolveControls
+        Tolerance and iteration cap of the cubic branch of the T solve
+        (MODEL.md "The local T solve", docs/model-notes.md "The T solve"):
+          tolerance      Newton stops when |dx| <= tolerance x;
+                         default 1e-14, admissible [1e-16, 1e-2]
+          maxIterations  default 100, admissible [1, 10000]
+\*---------------------------------------------------------------------------*/
+
+#ifndef compliantSpheres_SolveControls_H
+#define compliantSpheres_SolveControls_H
+
+#include "InputError.H"
+
+namespace compliantSpheres
+{
+
+struct SolveControls
+{
+    double tolerance = 1e-14;
+    int maxIterations = 100;
+
+    void check() const
+    {
+        if (!(tolerance >= 1e-16 && tolerance <= 1e-2))
+        {
+            throw InputError("tolerance", tolerance, "1e-16 <= tolerance <= 1e-2");
+        }
+        if (!(maxIterations >= 1 && maxIterations <= 10000))
+        {
+            throw InputError
+            (
+                "maxIterations", maxIterations, "an integer in [1, 10000]"
+            );
+        }
+    }
+};
+
+} // End namespace compliantSpheres
+
+#endif

@@ -1,0 +1,367 @@
+/*---------------------------------------------------------------------------*\
+    compliantSpheres for OpenFOAM v1912 (twoPhaseEulerFoam particle phase)
+\*---------------------------------------------------------------------------*/
+
+#include "compliantSpheresCoefficients.H"
+#include "wordList.H"
+#include "ITstream.H"
+
+#include <cmath>
+#include <limits>
+#include <sstream>
+
+// * * * * * * * * * * * * * * * Local Constants * * * * * * * * * * * * * * //
+
+namespace
+{
+
+//- nuMax default of the OpenFOAM model (docs/model-notes.md "Limiters"), m^2/s
+const Foam::scalar defaultNuMax = 1e3;
+
+//- Relative difference tolerated between rhoP and the phase density
+const Foam::scalar densityAgreement = 1e-6;
+
+//- The keywords of compliantSpheresCoeffs; Prt is EddyDiffusivity's
+const char* const knownKeywords[] =
+{
+    "sigma", "rhoP", "e", "mu", "beta0", "kn", "E", "phic", "effects",
+    "radialDistribution", "effectiveRestitution", "rcpGap", "phicGap",
+    "nuMax", "tolerance", "maxIterations", "Prt"
+};
+
+const char* const effectNames =
+    "pairDistribution, friction, correlation, compliance, contactNetwork "
+    "(or the single word all or none)";
+
+std::string numberText(const Foam::scalar value)
+{
+    return ::compliantSpheres::formatNumber(value);
+}
+
+} // End anonymous namespace
+
+
+// * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
+
+void Foam::compliantSpheresCoefficients::fail
+(
+    const word& keyword,
+    const std::string& message
+) const
+{
+    // On the entry itself when there is one: the message then carries the
+    // file and line of the offending keyword.
+    const entry* entryPtr = dict_.findEntry(keyword, keyType::LITERAL);
+    if (entryPtr && entryPtr->isStream())
+    {
+        FatalIOErrorInFunction(entryPtr->stream())
+            << dict_.dictName() << ": " << message.c_str() << nl
+            << exit(FatalIOError);
+    }
+    FatalIOErrorInFunction(dict_)
+        << dict_.dictName() << ": " << message.c_str() << nl
+        << exit(FatalIOError);
+
+    // exit() does not return; keep the compiler informed
+    std::abort();
+}
+
+
+void Foam::compliantSpheresCoefficients::checkKeywords() const
+{
+    for (const word& keyword : dict_.toc())
+    {
+        bool known = false;
+        for (const char* name : knownKeywords)
+        {
+            known = known || keyword == name;
+        }
+        if (!known)
+        {
+            std::string names;
+            for (const char* name : knownKeywords)
+            {
+                names += std::string(names.empty() ? "" : " ") + name;
+            }
+            fail
+            (
+                keyword,
+                "unknown keyword " + keyword + "; admissible keywords: "
+              + names
+            );
+        }
+    }
+}
+
+
+Foam::scalar Foam::compliantSpheresCoefficients::required
+(
+    const word& keyword,
+    const char* meaning
+) const
+{
+    if (!dict_.found(keyword, keyType::LITERAL))
+    {
+        fail(keyword, "missing keyword " + keyword + " (" + meaning + ")");
+    }
+    return dict_.get<scalar>(keyword, keyType::LITERAL);
+}
+
+
+Foam::scalar Foam::compliantSpheresCoefficients::optional
+(
+    const word& keyword,
+    const scalar deflt
+) const
+{
+    return dict_.getOrDefault<scalar>(keyword, deflt, keyType::LITERAL);
+}
+
+
+Foam::scalar Foam::compliantSpheresCoefficients::phaseProperty
+(
+    const word& keyword,
+    const scalar phaseValue,
+    const char* what,
+    const bool mustAgree
+) const
+{
+    if (!dict_.found(keyword, keyType::LITERAL))
+    {
+        if (std::isnan(phaseValue))
+        {
+            fail
+            (
+                keyword,
+                "missing keyword " + keyword + ": the " + what
+              + " of the particle phase is not uniform, so it cannot be the"
+                " default"
+            );
+        }
+        return phaseValue;
+    }
+
+    const scalar value = dict_.get<scalar>(keyword, keyType::LITERAL);
+    if (mustAgree)
+    {
+        // The solver multiplies the model's kinematic viscosity by the
+        // phase density: a different rhoP would make the stresses of the
+        // model and those of the momentum equation disagree.
+        if (std::isnan(phaseValue))
+        {
+            fail
+            (
+                keyword,
+                keyword + " = " + numberText(value) + " cannot be used: the "
+              + what + " of the particle phase is not uniform"
+            );
+        }
+        if (!(std::abs(value - phaseValue) <= densityAgreement*phaseValue))
+        {
+            fail
+            (
+                keyword,
+                keyword + " = " + numberText(value) + " is out of range;"
+                " admissible: the " + what + " of the particle phase, "
+              + numberText(phaseValue) + " (the momentum equation uses it)"
+            );
+        }
+    }
+    return value;
+}
+
+
+void Foam::compliantSpheresCoefficients::readEffects()
+{
+    // MODEL.md "The effects"; the full model unless told otherwise
+    if (!dict_.found("effects", keyType::LITERAL))
+    {
+        effects_ = ::compliantSpheres::Effects::all();
+        return;
+    }
+
+    ITstream& is = dict_.lookup("effects", keyType::LITERAL);
+    wordList names;
+    if (is.size() == 1 && is[0].isWord())
+    {
+        names = wordList(1, is[0].wordToken());
+    }
+    else
+    {
+        names = dict_.get<wordList>("effects", keyType::LITERAL);
+    }
+
+    if (names.empty())
+    {
+        fail
+        (
+            "effects",
+            "effects = () is out of range; admissible: a list of "
+          + std::string(effectNames)
+        );
+    }
+
+    ::compliantSpheres::Effects effects;
+    for (const word& name : names)
+    {
+        if ((name == "all" || name == "none") && names.size() == 1)
+        {
+            effects =
+                name == "all"
+              ? ::compliantSpheres::Effects::all()
+              : ::compliantSpheres::Effects::none();
+        }
+        else if (name == "pairDistribution") effects.pairDistribution = true;
+        else if (name == "friction") effects.friction = true;
+        else if (name == "correlation") effects.correlation = true;
+        else if (name == "compliance") effects.compliance = true;
+        else if (name == "contactNetwork") effects.contactNetwork = true;
+        else
+        {
+            fail
+            (
+                "effects",
+                "effects contains the unknown word " + name
+              + "; admissible: " + effectNames
+            );
+        }
+    }
+    effects_ = effects;
+}
+
+
+void Foam::compliantSpheresCoefficients::readClosures()
+{
+    try
+    {
+        closures_.radial = ::compliantSpheres::parseRadialDistribution
+        (
+            dict_.getOrDefault<word>
+            (
+                "radialDistribution", "seed", keyType::LITERAL
+            )
+        );
+        closures_.restitution = ::compliantSpheres::parseEffectiveRestitution
+        (
+            dict_.getOrDefault<word>
+            (
+                "effectiveRestitution", "JenkinsZhang2002", keyType::LITERAL
+            )
+        );
+    }
+    catch (const ::compliantSpheres::InputError& error)
+    {
+        fail(error.parameter(), error.what());
+    }
+}
+
+
+// * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
+
+Foam::compliantSpheresCoefficients::compliantSpheresCoefficients
+(
+    const dictionary& dict,
+    const scalar phaseDiameter,
+    const scalar phaseDensity
+)
+:
+    dict_(dict)
+{
+    const scalar unset = std::numeric_limits<scalar>::quiet_NaN();
+
+    checkKeywords();
+    readEffects();
+    readClosures();
+
+    // The spheres (MODEL.md "Symbols and inputs")
+    material_.sigma = phaseProperty("sigma", phaseDiameter, "diameter", false);
+    material_.rhoP = phaseProperty("rhoP", phaseDensity, "density", true);
+    material_.e = required("e", "the normal coefficient of restitution, 0 < e < 1");
+    material_.mu = required("mu", "the coefficient of sliding friction, mu >= 0");
+    material_.beta0 = optional("beta0", 0);
+    material_.kn = optional("kn", unset);
+    material_.youngsModulus = optional("E", unset);
+    material_.phic = optional("phic", unset);
+
+    // kn or E: MODEL.md asks for exactly one when compliance is on
+    const bool knGiven = !std::isnan(material_.kn);
+    const bool youngsGiven = !std::isnan(material_.youngsModulus);
+    if (knGiven && youngsGiven)
+    {
+        fail
+        (
+            "E",
+            "kn = " + numberText(material_.kn) + " and E = "
+          + numberText(material_.youngsModulus)
+          + " are both given; admissible: exactly one of kn and E"
+        );
+    }
+    if (effects_.compliance && !knGiven && !youngsGiven)
+    {
+        fail
+        (
+            "kn",
+            "missing keyword kn (or E): the contact stiffness kn > 0 [N/m]"
+            " (or Young's modulus E > 0 [Pa]) is required when the effect"
+            " compliance is on"
+        );
+    }
+
+    // The CFD limiters (docs/model-notes.md "Limiters")
+    limiters_.rcpGap = optional("rcpGap", limiters_.rcpGap);
+    limiters_.phicGap = optional("phicGap", limiters_.phicGap);
+    limiters_.nuMax = optional("nuMax", defaultNuMax);
+    limiters_.limitRigid = true;
+
+    // The T solve (docs/model-notes.md "The T solve")
+    solveControls_.tolerance = optional("tolerance", solveControls_.tolerance);
+    const scalar maxIterations =
+        optional("maxIterations", solveControls_.maxIterations);
+    // An integer: checked here, before the conversion to int could change
+    // the value the message reports (the core checks the same range)
+    if
+    (
+        !(maxIterations >= 1 && maxIterations <= 10000)
+     || maxIterations != std::floor(maxIterations)
+    )
+    {
+        fail
+        (
+            "maxIterations",
+            "maxIterations = " + numberText(maxIterations)
+          + " is out of range; admissible: an integer in [1, 10000]"
+        );
+    }
+    solveControls_.maxIterations = int(maxIterations);
+}
+
+
+// * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
+
+Foam::autoPtr<::compliantSpheres::Model>
+Foam::compliantSpheresCoefficients::model() const
+{
+    try
+    {
+        return autoPtr<::compliantSpheres::Model>
+        (
+            new ::compliantSpheres::Model
+            (
+                material_, effects_, closures_, limiters_, solveControls_
+            )
+        );
+    }
+    catch (const ::compliantSpheres::InputError& error)
+    {
+        // The core names its parameters with this model's keywords; the
+        // effective restitution "epsilon" is derived from e, mu and beta0
+        // (its message names them) and is reported on e.
+        const word keyword =
+            error.parameter() == "epsilon" ? word("e") : word(error.parameter());
+        fail(keyword, error.what());
+    }
+    return nullptr;
+}
+
+
+// ************************************************************************* //

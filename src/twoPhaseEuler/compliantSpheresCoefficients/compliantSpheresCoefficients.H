@@ -1,0 +1,174 @@
+/*---------------------------------------------------------------------------*\
+    compliantSpheres for OpenFOAM v1912 (twoPhaseEulerFoam particle phase)
+
+Class
+    Foam::compliantSpheresCoefficients
+
+Description
+    Reads the `compliantSpheresCoeffs` dictionary of the particle phase's
+    turbulenceProperties into the inputs of the pure C++ core
+    (src/compliantSpheres: Material, Effects, Closures, Limiters,
+    SolveControls) and constructs the core model from them.
+
+    Every error is a FatalIOError on the dictionary that names the keyword,
+    the value given and the admissible range (MODEL.md "Symbols and
+    inputs"); the core's InputError is converted, so the words are the
+    same as those of the Python reference.
+
+    Keywords (SI units; MODEL.md symbols):
+    \table
+        Keyword              | Meaning                          | Default
+        sigma                | sphere diameter [m]              | phase's d
+        rhoP                 | material density [kg/m^3]        | phase's rho
+        e                    | normal restitution, 0 < e < 1    | required
+        mu                   | sliding friction, >= 0           | required
+        beta0                | tangential restitution, [-1, 1]  | 0
+        kn                   | contact stiffness [N/m], > 0     | (kn or E)
+        E                    | Young's modulus [Pa], > 0        | (kn or E)
+        phic                 | critical volume fraction         | phic(mu)
+        effects              | word list or all/none            | all
+        radialDistribution   | seed | Torquato                  | seed
+        effectiveRestitution | JenkinsZhang2002 | ChialvoSundaresan2013 | JenkinsZhang2002
+        rcpGap               | delta below 0.64 for B           | 1e-4
+        phicGap              | gap below phic for rigid g0      | 1e-3
+        nuMax                | cap on nu [m^2/s]                | 1e3
+        tolerance            | T-solve tolerance                | 1e-14
+        maxIterations        | T-solve iteration cap            | 100
+    \endtable
+    kn or E (exactly one) is required when `compliance` is on. `Prt` is
+    accepted too (read by OpenFOAM's EddyDiffusivity); any other keyword is
+    an error, so that a misspelt optional keyword cannot pass unnoticed.
+
+    The CFD limiter `limitRigid` is always on (docs/model-notes.md
+    "Limiters"): rigid spheres at phi >= phic - phicGap are limited and
+    counted, not rejected.
+
+SourceFiles
+    compliantSpheresCoefficients.C
+
+\*---------------------------------------------------------------------------*/
+
+#ifndef compliantSpheresCoefficients_H
+#define compliantSpheresCoefficients_H
+
+#include "dictionary.H"
+#include "autoPtr.H"
+
+#include "compliantSpheres.H"
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+namespace Foam
+{
+
+/*---------------------------------------------------------------------------*\
+                Class compliantSpheresCoefficients Declaration
+\*---------------------------------------------------------------------------*/
+
+class compliantSpheresCoefficients
+{
+    // Private Data
+
+        //- The dictionary read (for error messages)
+        const dictionary& dict_;
+
+        ::compliantSpheres::Material material_;
+        ::compliantSpheres::Effects effects_;
+        ::compliantSpheres::Closures closures_;
+        ::compliantSpheres::Limiters limiters_;
+        ::compliantSpheres::SolveControls solveControls_;
+
+
+    // Private Member Functions
+
+        //- Stop with a FatalIOError on the entry `keyword` (or on the
+        //  dictionary when the entry is absent)
+        [[noreturn]] void fail
+        (
+            const word& keyword,
+            const std::string& message
+        ) const;
+
+        //- Reject keywords this model does not know
+        void checkKeywords() const;
+
+        //- A required scalar; `meaning` is used when it is missing
+        scalar required(const word& keyword, const char* meaning) const;
+
+        //- An optional scalar (NaN when absent and no default given)
+        scalar optional(const word& keyword, const scalar deflt) const;
+
+        //- The phase's property as the default of sigma or rhoP: the
+        //  keyword's value must agree with it where both are given
+        scalar phaseProperty
+        (
+            const word& keyword,
+            const scalar phaseValue,
+            const char* what,
+            const bool mustAgree
+        ) const;
+
+        //- The `effects` entry: a word list, or one of the words all, none
+        void readEffects();
+
+        //- The two closure selections
+        void readClosures();
+
+
+public:
+
+    // Constructors
+
+        //- Read from compliantSpheresCoeffs. `phaseDiameter` and
+        //  `phaseDensity` are the particle phase's (uniform) diameter and
+        //  density, NaN where they are not uniform.
+        compliantSpheresCoefficients
+        (
+            const dictionary& dict,
+            const scalar phaseDiameter,
+            const scalar phaseDensity
+        );
+
+
+    // Member Functions
+
+        //- Construct the core model; its validation errors (InputError)
+        //  become FatalIOErrors naming the keyword
+        autoPtr<::compliantSpheres::Model> model() const;
+
+        const ::compliantSpheres::Material& material() const
+        {
+            return material_;
+        }
+
+        const ::compliantSpheres::Effects& effects() const
+        {
+            return effects_;
+        }
+
+        const ::compliantSpheres::Closures& closures() const
+        {
+            return closures_;
+        }
+
+        const ::compliantSpheres::Limiters& limiters() const
+        {
+            return limiters_;
+        }
+
+        const ::compliantSpheres::SolveControls& solveControls() const
+        {
+            return solveControls_;
+        }
+};
+
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+} // End namespace Foam
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+#endif
+
+// ************************************************************************* //

@@ -1,0 +1,468 @@
+/*---------------------------------------------------------------------------*\
+    compliantSpheres for OpenFOAM v1912 (twoPhaseEulerFoam particle phase)
+\*---------------------------------------------------------------------------*/
+
+#include "compliantSpheresModel.H"
+#include "compliantSpheresCoefficients.H"
+#include "compliantSpheresCounts.H"
+
+#include "addToRunTimeSelectionTable.H"
+#include "fvc.H"
+#include "fvm.H"
+
+#include <cmath>
+#include <limits>
+
+// * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
+
+namespace Foam
+{
+namespace RASModels
+{
+    // The RAS selection table of twoPhaseEulerFoam's particle phases
+    // (defined in Debian's libphaseCompressibleTurbulenceModels.so)
+    typedef RASModel<EddyDiffusivity<phaseCompressibleTurbulenceModel>>
+        phaseRASModel;
+
+    defineTypeNameAndDebug(compliantSpheresModel, 0);
+    addToRunTimeSelectionTable(phaseRASModel, compliantSpheresModel, dictionary);
+}
+}
+
+
+// * * * * * * * * * * * * * * * Local Functions * * * * * * * * * * * * * * //
+
+namespace
+{
+
+//- The largest volume fraction passed to the core, which admits [0, 1).
+//  alpha = 1 can occur on round-off (twoPhaseEulerFoam bounds alpha to
+//  [0, 1]); negative alpha on round-off is read as 0.
+const Foam::scalar largestVolumeFraction = 1 - 1e-9;
+
+//- A uniform field's value, NaN if it is not uniform (over all processors)
+Foam::scalar uniformValue(const Foam::volScalarField& field)
+{
+    const Foam::scalar lowest = Foam::gMin(field.primitiveField());
+    const Foam::scalar highest = Foam::gMax(field.primitiveField());
+    if (!(highest - lowest <= 1e-12*Foam::mag(highest)))
+    {
+        return std::numeric_limits<Foam::scalar>::quiet_NaN();
+    }
+    return highest;
+}
+
+//- A volScalarField of the phase's group, written or not
+Foam::IOobject stateField
+(
+    const char* name,
+    const Foam::volVectorField& U,
+    const Foam::IOobject::writeOption write
+)
+{
+    return Foam::IOobject
+    (
+        Foam::IOobject::groupName(name, U.group()),
+        U.time().timeName(),
+        U.mesh(),
+        Foam::IOobject::NO_READ,
+        write
+    );
+}
+
+} // End anonymous namespace
+
+
+// * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
+
+void Foam::RASModels::compliantSpheresModel::readCoefficients()
+{
+    // OpenFOAM would read the coefficients from the RAS dictionary itself
+    // when the sub-dictionary is absent: here that is a mistake to report
+    const word coeffsName(typeName + "Coeffs");
+    if (!this->RASDict_.isDict(coeffsName))
+    {
+        FatalIOErrorInFunction(this->RASDict_)
+            << "missing dictionary " << coeffsName << " (the model's"
+            << " coefficients; see compliantSpheresCoefficients.H)" << nl
+            << exit(FatalIOError);
+    }
+
+    // sigma and rhoP default to the phase's diameter and density
+    const scalar phaseDiameter = uniformValue(phase_.d()());
+    const scalar phaseDensity = uniformValue(phase_.rho());
+
+    const compliantSpheresCoefficients coefficients
+    (
+        this->coeffDict_, phaseDiameter, phaseDensity
+    );
+    model_ = coefficients.model();
+
+    const ::compliantSpheres::Material& material = model_->material();
+    Info<< typeName << ": phase " << phase_.name()
+        << ", sigma " << material.sigma
+        << ", rhoP " << material.rhoP
+        << ", e " << material.e
+        << ", mu " << material.mu
+        << ", beta0 " << material.beta0
+        << ", kn " << model_->contactStiffness()
+        << ", effects " << model_->effects().str().c_str()
+        << ", radialDistribution "
+        << ::compliantSpheres::radialDistributionName
+           (
+               model_->closures().radial
+           )
+        << ", effectiveRestitution "
+        << ::compliantSpheres::effectiveRestitutionName
+           (
+               model_->closures().restitution
+           )
+        << nl
+        << typeName << ": epsilon " << model_->effectiveRestitution()
+        << ", phic " << model_->criticalVolumeFraction()
+        << ", J " << model_->pairCorrection()
+        << ", tauc " << model_->contactDuration()
+        << ", nuMax " << model_->limiters().nuMax
+        << endl;
+}
+
+
+::compliantSpheres::Result
+Foam::RASModels::compliantSpheresModel::evaluate
+(
+    const scalar alpha,
+    const tensor& gradU
+) const
+{
+    // MODEL.md "Symbols and inputs": u' = sqrt(2 D':D'), D = symm(grad U)
+    const symmTensor D(symm(gradU));
+    const symmTensor deviatoricD(dev(D));
+    const scalar shearRate = std::sqrt(2*(deviatoricD && deviatoricD));
+    const scalar divU = tr(D);
+    const scalar phi = min(max(alpha, scalar(0)), largestVolumeFraction);
+
+    return model_->evaluate(phi, shearRate, divU);
+}
+
+
+void Foam::RASModels::compliantSpheresModel::correctNut()
+{
+    const volTensorField gradU(fvc::grad(this->U_));
+    const volScalarField& alpha = this->alpha_;
+
+    // Constants of the dissipation rate Gamma/(rhoP phi) (MODEL.md
+    // "Stresses and dissipation"): (1/2)(1 - eps^2)(sigma/L) T f, times
+    // phic/phi in the jammed regime, where Gamma carries phic, not phi
+    const scalar epsilon = model_->effectiveRestitution();
+    const scalar halfInelasticity = 0.5*(1 - epsilon*epsilon);
+    const scalar sigma = model_->material().sigma;
+    const scalar phic = model_->criticalVolumeFraction();
+
+    // The values of every state field at one set of positions (the cells,
+    // or the faces of one patch); assigning allocates nothing.
+    struct stateValues
+    {
+        scalarField& nut;
+        scalarField& T;
+        scalarField& p;
+        scalarField& pPrime;
+        scalarField& L;
+        scalarField& regime;
+        scalarField& dissipation;
+    };
+
+    auto assign = [&]
+    (
+        stateValues& values,
+        const label i,
+        const ::compliantSpheres::Result& result,
+        const scalar alphaValue
+    )
+    {
+        values.nut[i] = result.nu;
+        values.T[i] = result.T;
+        values.p[i] = result.p;
+        values.pPrime[i] = result.pPrime;
+        values.L[i] = result.L;
+        values.regime[i] = scalar(int(result.regime));
+        const scalar phiShare =
+            result.regime == ::compliantSpheres::Regime::jammed
+          ? phic/max(alphaValue, phic) : 1;
+        values.dissipation[i] =
+            halfInelasticity*(sigma/result.L)*result.T
+           *result.collisionFrequency*phiShare;
+    };
+
+    compliantSpheresCounts counts;
+
+    try
+    {
+        stateValues cells
+        {
+            this->nut_.primitiveFieldRef(),
+            Theta_.primitiveFieldRef(),
+            pParticle_.primitiveFieldRef(),
+            pPrime_.primitiveFieldRef(),
+            correlationLength_.primitiveFieldRef(),
+            regime_.primitiveFieldRef(),
+            dissipationRate_.primitiveFieldRef()
+        };
+
+        forAll(alpha, celli)
+        {
+            const ::compliantSpheres::Result result =
+                evaluate(alpha[celli], gradU[celli]);
+
+            if (!std::isfinite(result.T) || !std::isfinite(result.nu))
+            {
+                FatalErrorInFunction
+                    << typeName << ": no finite state in cell " << celli
+                    << " (alpha " << alpha[celli]
+                    << ", grad(U) " << gradU[celli] << "): T " << result.T
+                    << ", nu " << result.nu << ", regime "
+                    << ::compliantSpheres::regimeName(result.regime)
+                    << exit(FatalError);
+            }
+
+            assign(cells, celli, result, alpha[celli]);
+            counts.add(result);
+        }
+
+        // Coupled patches (cyclic, processor) take their neighbours' values
+        this->nut_.correctBoundaryConditions();
+        Theta_.correctBoundaryConditions();
+        pParticle_.correctBoundaryConditions();
+        pPrime_.correctBoundaryConditions();
+        correlationLength_.correctBoundaryConditions();
+        regime_.correctBoundaryConditions();
+        dissipationRate_.correctBoundaryConditions();
+
+        // Other patches: the state at the face, from the boundary values of
+        // alpha and of grad(U) (whose normal part is the patch's snGrad), so
+        // that a wall's stress uses the wall's shear rate
+        forAll(alpha.boundaryField(), patchi)
+        {
+            const fvPatchScalarField& alphaFaces =
+                alpha.boundaryField()[patchi];
+            if (alphaFaces.coupled())
+            {
+                continue;
+            }
+            const fvPatchTensorField& gradUFaces =
+                gradU.boundaryField()[patchi];
+
+            stateValues faces
+            {
+                this->nut_.boundaryFieldRef()[patchi],
+                Theta_.boundaryFieldRef()[patchi],
+                pParticle_.boundaryFieldRef()[patchi],
+                pPrime_.boundaryFieldRef()[patchi],
+                correlationLength_.boundaryFieldRef()[patchi],
+                regime_.boundaryFieldRef()[patchi],
+                dissipationRate_.boundaryFieldRef()[patchi]
+            };
+
+            forAll(alphaFaces, facei)
+            {
+                assign
+                (
+                    faces, facei,
+                    evaluate(alphaFaces[facei], gradUFaces[facei]),
+                    alphaFaces[facei]
+                );
+            }
+
+            // No particle-pressure flux through non-coupled boundaries (the
+            // solver's flux there is pPrime snGrad(alpha)), as in OpenFOAM's
+            // own particle-phase models
+            faces.pPrime = 0;
+        }
+    }
+    catch (const ::compliantSpheres::InputError& error)
+    {
+        // alpha is bounded before the call, so only a non-finite velocity
+        // gradient gets here: the flow solution has already failed
+        FatalErrorInFunction
+            << typeName << ": " << error.what() << nl
+            << "    (the particle velocity gradient is not finite)"
+            << exit(FatalError);
+    }
+
+    counts.reduce();
+    Info<< typeName << ": " << counts << endl;
+}
+
+
+// * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
+
+Foam::RASModels::compliantSpheresModel::compliantSpheresModel
+(
+    const volScalarField& alpha,
+    const volScalarField& rho,
+    const volVectorField& U,
+    const surfaceScalarField& alphaRhoPhi,
+    const surfaceScalarField& phi,
+    const phaseModel& phase,
+    const word& propertiesName,
+    const word& type
+)
+:
+    baseModel
+    (
+        type,
+        alpha,
+        rho,
+        U,
+        alphaRhoPhi,
+        phi,
+        phase,
+        propertiesName
+    ),
+    phase_(phase),
+    model_(),
+    Theta_
+    (
+        stateField("Theta", U, IOobject::AUTO_WRITE),
+        U.mesh(),
+        dimensionedScalar(sqr(dimVelocity), Zero)
+    ),
+    pParticle_
+    (
+        stateField("pParticle", U, IOobject::AUTO_WRITE),
+        U.mesh(),
+        dimensionedScalar(dimPressure, Zero)
+    ),
+    pPrime_
+    (
+        stateField("pPrime", U, IOobject::AUTO_WRITE),
+        U.mesh(),
+        dimensionedScalar(dimPressure, Zero)
+    ),
+    correlationLength_
+    (
+        stateField("correlationLength", U, IOobject::AUTO_WRITE),
+        U.mesh(),
+        dimensionedScalar(dimLength, Zero)
+    ),
+    regime_
+    (
+        stateField("regime", U, IOobject::AUTO_WRITE),
+        U.mesh(),
+        dimensionedScalar(dimless, Zero)
+    ),
+    dissipationRate_
+    (
+        stateField("dissipationRate", U, IOobject::NO_WRITE),
+        U.mesh(),
+        dimensionedScalar(sqr(dimVelocity)/dimTime, Zero)
+    )
+{
+    if (type == typeName)
+    {
+        this->printCoeffs(type);
+    }
+
+    readCoefficients();
+
+    // twoPhaseEulerFoam corrects the particle stresses only at the end of
+    // a time step, so the first momentum equation would otherwise use the
+    // nut read from 0/: start from the state of the initial fields.
+    correctNut();
+}
+
+
+// * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
+
+bool Foam::RASModels::compliantSpheresModel::read()
+{
+    if (baseModel::read())
+    {
+        readCoefficients();
+        return true;
+    }
+    return false;
+}
+
+
+Foam::tmp<Foam::volScalarField>
+Foam::RASModels::compliantSpheresModel::k() const
+{
+    // Fluctuation energy per unit mass, (3/2) T
+    return volScalarField::New
+    (
+        IOobject::groupName("k", this->U_.group()),
+        1.5*Theta_
+    );
+}
+
+
+Foam::tmp<Foam::volScalarField>
+Foam::RASModels::compliantSpheresModel::epsilon() const
+{
+    return dissipationRate_;
+}
+
+
+Foam::tmp<Foam::volScalarField>
+Foam::RASModels::compliantSpheresModel::pPrime() const
+{
+    return pPrime_;
+}
+
+
+Foam::tmp<Foam::surfaceScalarField>
+Foam::RASModels::compliantSpheresModel::pPrimef() const
+{
+    return fvc::interpolate(pPrime_);
+}
+
+
+Foam::tmp<Foam::volSymmTensorField>
+Foam::RASModels::compliantSpheresModel::devRhoReff() const
+{
+    // tau = 2 alpha rho nu D' (shear component s = rhoP phi nu u' in simple
+    // shear, MODEL.md nu); no bulk viscosity (lambda = 0)
+    return volSymmTensorField::New
+    (
+        IOobject::groupName("devRhoReff", this->U_.group()),
+        (-(this->alpha_*this->rho_*this->nut_))
+       *dev(twoSymm(fvc::grad(this->U_)))
+    );
+}
+
+
+Foam::tmp<Foam::fvVectorMatrix>
+Foam::RASModels::compliantSpheresModel::divDevRhoReff
+(
+    volVectorField& U
+) const
+{
+    // div(tau) with tau = alpha rho nu (grad U + grad U^T - (2/3) div(U) I):
+    // the laplacian implicit, the transpose and trace parts explicit
+    const volScalarField viscosity
+    (
+        IOobject::groupName("alphaRhoNu", U.group()),
+        this->alpha_*this->rho_*this->nut_
+    );
+    return
+    (
+      - fvm::laplacian(viscosity, U)
+      - fvc::div(viscosity*dev2(T(fvc::grad(U))))
+    );
+}
+
+
+void Foam::RASModels::compliantSpheresModel::correct()
+{
+    baseModel::correct();
+
+    if (!this->turbulence_)
+    {
+        return;
+    }
+
+    correctNut();
+}
+
+
+// ************************************************************************* //
