@@ -256,12 +256,11 @@ def write_common(scene: Scene, case: Path, gravity: tuple[float, float, float]) 
 
 def write_case(scene: Scene, case: Path) -> Path:
     """Write the whole case of a scene into a folder (created; existing files replaced)."""
-    from . import homogeneous_shear
+    from .kinds import SCENE_KINDS
 
-    writers = {"homogeneousShear": homogeneous_shear.write_geometry_and_fields}
     case = Path(case)
     case.mkdir(parents=True, exist_ok=True)
-    gravity = writers[scene.kind](scene, case)
+    gravity = SCENE_KINDS[scene.kind].write(scene, case)
     write_common(scene, case, gravity)
     write_case_scene(scene, case)
     return case

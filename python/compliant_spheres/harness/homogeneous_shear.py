@@ -8,12 +8,40 @@ reference there.
 
 from __future__ import annotations
 
+from dataclasses import dataclass
 from pathlib import Path
+from typing import TYPE_CHECKING
 
 import numpy as np
 
 from .foam_files import dimensions, nonuniform_vectors, uniform, write_dictionary, write_field
-from .scene import Scene
+
+if TYPE_CHECKING:
+    from .scene import Scene
+
+
+@dataclass(frozen=True)
+class CouetteFlow:
+    """The [flow] of homogeneousShear: uniform φ, walls `gap` apart, the top one at `wall_velocity`."""
+
+    phi: float = 0.55
+    wall_velocity: float = 0.1  # m/s
+    gap: float = 0.01  # m
+
+    def __post_init__(self) -> None:
+        """The admissible ranges."""
+        if not 0.0 <= self.phi < 1.0:
+            raise ValueError(f"flow.phi = {self.phi!r} is out of range; admissible: 0 <= phi < 1")
+        if not self.wall_velocity >= 0.0:
+            raise ValueError(f"flow.wall_velocity = {self.wall_velocity!r} is out of range; admissible: >= 0")
+        if not self.gap > 0.0:
+            raise ValueError(f"flow.gap = {self.gap!r} is out of range; admissible: > 0")
+
+    @property
+    def shear_rate(self) -> float:
+        """u' = U/H of the linear profile."""
+        return self.wall_velocity / self.gap
+
 
 WALLS = ("bottom", "top")
 

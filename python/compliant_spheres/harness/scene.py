@@ -13,22 +13,7 @@ from pathlib import Path
 from typing import Any
 
 from ..model import Closures, CompliantSpheres, Effects, Limiters, Material, SolveControls
-
-SCENE_KINDS: tuple[str, ...] = ("homogeneousShear",)
-
-
-@dataclass(frozen=True)
-class Flow:
-    """Plane Couette flow: uniform φ between walls `gap` apart, the top one at `wall_velocity`."""
-
-    phi: float = 0.55
-    wall_velocity: float = 0.1  # m/s
-    gap: float = 0.01  # m
-
-    @property
-    def shear_rate(self) -> float:
-        """u' = U/H of the linear profile."""
-        return self.wall_velocity / self.gap
+from .kinds import SCENE_KINDS
 
 
 @dataclass(frozen=True)
@@ -89,7 +74,7 @@ class Scene:
     kind: str
     material: Material
     model: ModelOptions = field(default_factory=ModelOptions)
-    flow: Flow = field(default_factory=Flow)
+    flow: Any = None  # the [flow] dataclass of the scene's kind (kinds.py)
     fluid: Fluid = field(default_factory=Fluid)
     mesh: Mesh = field(default_factory=Mesh)
     numerics: Numerics = field(default_factory=Numerics)
@@ -110,7 +95,7 @@ class Scene:
 
     @property
     def kappa_star(self) -> float | None:
-        """κ* = kn/(ρp σ³ u'²) at the scene's shear rate."""
+        """κ* = kn/(ρp σ³ u'²) at the scene's characteristic shear rate (flow.shear_rate)."""
         if not self.material.has_stiffness:
             return None
         m = self.material
@@ -119,7 +104,6 @@ class Scene:
 
 SECTIONS: dict[str, type] = {
     "model": ModelOptions,
-    "flow": Flow,
     "fluid": Fluid,
     "mesh": Mesh,
     "numerics": Numerics,
@@ -165,12 +149,8 @@ def _positive(name: str, value: float | None, strictly: bool = True) -> None:
         raise ValueError(f"{name} = {value!r} is out of range; admissible: {'> 0' if strictly else '>= 0'}")
 
 
-def _check_ranges(flow: Flow, fluid: Fluid, mesh: Mesh, numerics: Numerics, parallel: Parallel) -> None:
-    """The geometric, fluid and numerical ranges."""
-    if not 0.0 <= flow.phi < 1.0:
-        raise ValueError(f"flow.phi = {flow.phi!r} is out of range; admissible: 0 <= phi < 1")
-    _positive("flow.wall_velocity", flow.wall_velocity, strictly=False)
-    _positive("flow.gap", flow.gap)
+def _check_ranges(fluid: Fluid, mesh: Mesh, numerics: Numerics, parallel: Parallel) -> None:
+    """The fluid and numerical ranges (each kind's [flow] dataclass checks its own)."""
     _positive("fluid.mu", fluid.mu)
     _positive("fluid.molecular_weight", fluid.molecular_weight)
     if not 2 <= mesh.cells_across <= 100000:
@@ -213,7 +193,7 @@ def _material(raw: dict[str, Any], shear_rate: float) -> Material:
 
 def scene_from_dict(raw: dict[str, Any], default_name: str = "scene") -> Scene:
     """Validate a parsed TOML document into a Scene (raises ValueError naming the key)."""
-    known = {"scene", "material", *SECTIONS}
+    known = {"scene", "material", "flow", *SECTIONS}
     for key in raw:
         if key not in known:
             raise ValueError(f"unknown section [{key}]; known: {', '.join(sorted(known))}")
@@ -225,7 +205,8 @@ def scene_from_dict(raw: dict[str, Any], default_name: str = "scene") -> Scene:
     if kind not in SCENE_KINDS:
         raise ValueError(f"scene.kind = {kind!r} is out of range; admissible: {', '.join(SCENE_KINDS)}")
     parts = {section: _section(raw, section, cls) for section, cls in SECTIONS.items()}
-    _check_ranges(parts["flow"], parts["fluid"], parts["mesh"], parts["numerics"], parts["parallel"])
+    parts["flow"] = _section(raw, "flow", SCENE_KINDS[kind].flow)
+    _check_ranges(parts["fluid"], parts["mesh"], parts["numerics"], parts["parallel"])
     material = _material(raw, parts["flow"].shear_rate)
     scene = Scene(name=str(header.get("name", default_name)), kind=kind, material=material, **parts)
     try:

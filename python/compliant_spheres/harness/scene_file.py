@@ -32,7 +32,7 @@ def scene_to_toml(scene: Scene) -> str:
     for key, value in asdict(scene.material).items():
         if value is not None:
             lines.append(f"{key} = {_toml_value(value)}")
-    for section in SECTIONS:
+    for section in ("flow", *SECTIONS):
         part = getattr(scene, section)
         lines += ["", f"[{section}]"]
         for f in fields(part):

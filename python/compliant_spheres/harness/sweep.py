@@ -22,10 +22,11 @@ from pathlib import Path
 from tqdm import tqdm
 
 from ..model import Material
+from .homogeneous_shear import CouetteFlow
 from .pipeline import run_scene
 from .read import read_fields
 from .run import terminate_all
-from .scene import Flow, ModelOptions, Numerics, Scene
+from .scene import ModelOptions, Numerics, Scene
 
 DEFAULT_KAPPAS: tuple[float, ...] = (1e1, 1e3, 1e5, 1e7, 1e9, 1e11)
 DEFAULT_PHIS: tuple[float, ...] = (0.50, 0.56, 0.60, 0.62)
@@ -43,7 +44,7 @@ def base_scene() -> Scene:
         kind="homogeneousShear",
         material=material,
         model=ModelOptions(nu_max=1e6),
-        flow=Flow(phi=0.5, wall_velocity=0.1, gap=0.01),
+        flow=CouetteFlow(phi=0.5, wall_velocity=0.1, gap=0.01),
         numerics=Numerics(delta_t=1e-4, end_time=0.005),
     )
 

@@ -1,0 +1,1 @@
+"""The subcommands of `compliant-spheres`, one module each (register + handle)."""

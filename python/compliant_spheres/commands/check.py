@@ -1,0 +1,29 @@
+"""`compliant-spheres check`: a finished case against the reference."""
+
+from __future__ import annotations
+
+import argparse
+from pathlib import Path
+
+
+def register(commands: argparse._SubParsersAction) -> None:
+    """`check`: a finished case against the reference."""
+    parser = commands.add_parser(
+        "check",
+        help="compare a finished case with the reference (exit 1 above tolerance)",
+        description="Per-quantity max and mean relative error of T, p, s, s/p and U against the reference.",
+    )
+    parser.add_argument("case", type=Path, help="case folder (holds scene.toml)")
+    parser.add_argument(
+        "--tolerance", type=float, default=1e-4, help="max relative error allowed (default 1e-4)"
+    )
+    parser.set_defaults(handler=handle)
+
+
+def handle(args: argparse.Namespace) -> int:
+    """Handle `check`."""
+    from ..harness.check import check_case
+
+    report = check_case(args.case, args.tolerance)
+    print(report.table())
+    return 0 if report.passed else 1

@@ -1,0 +1,103 @@
+"""`compliant-spheres evaluate`: the model at one state or for a CSV table."""
+
+from __future__ import annotations
+
+import argparse
+import json
+import sys
+from pathlib import Path
+
+from ..model import RADIAL_MODELS, RESTITUTION_MODELS, kappa_star
+from ..table import evaluate_table, format_value, model_from_key
+
+
+def register(commands: argparse._SubParsersAction) -> None:
+    """`evaluate`: one state from flags, or a table from --input/--output."""
+    parser = commands.add_parser(
+        "evaluate",
+        help="evaluate the model at one state or for a CSV table of states",
+        description="Evaluate T, p, s, s/p, L, regime, collision frequency and pPrime (MODEL.md).",
+    )
+    parser.add_argument("--input", type=Path, help="CSV of states (see README for the columns)")
+    parser.add_argument("--output", type=Path, help="CSV to write: the input columns plus the outputs")
+    parser.add_argument("--phi", type=float, help="solid volume fraction, 0 <= phi < 1")
+    parser.add_argument("--shear-rate", type=float, help="shear rate u' (1/s), >= 0")
+    parser.add_argument("--div-u", type=float, default=0.0, help="divergence of the velocity (1/s)")
+    parser.add_argument("--kn", type=float, help="contact stiffness (N/m), > 0; needed with compliance")
+    parser.add_argument("--rho-p", type=float, help="particle density (kg/m3), > 0")
+    parser.add_argument("--sigma", type=float, help="sphere diameter (m), > 0")
+    parser.add_argument("--e", type=float, help="normal restitution, 0 < e < 1")
+    parser.add_argument("--mu", type=float, help="sliding friction, >= 0")
+    parser.add_argument("--beta0", type=float, default=0.0, help="tangential restitution, -1..1")
+    parser.add_argument("--phic", type=float, help="critical volume fraction (default: from mu)")
+    parser.add_argument("--effects", default="all", help="all, none or names joined by +")
+    parser.add_argument("--radial", default="seed", choices=RADIAL_MODELS, help="radial distribution")
+    parser.add_argument(
+        "--restitution",
+        default="JenkinsZhang2002",
+        choices=RESTITUTION_MODELS,
+        help="effective restitution closure",
+    )
+    parser.add_argument("--json", action="store_true", help="print JSON instead of a table")
+    parser.set_defaults(handler=handle)
+
+
+def handle(args: argparse.Namespace) -> int:
+    """Handle `evaluate`."""
+    if args.input or args.output:
+        if not (args.input and args.output):
+            raise ValueError("--input and --output go together")
+        count = evaluate_table(args.input, args.output)
+        print(f"evaluated {count} states into {args.output}", file=sys.stderr)
+        return 0
+    required = {
+        "--phi": args.phi,
+        "--shear-rate": args.shear_rate,
+        "--rho-p": args.rho_p,
+        "--sigma": args.sigma,
+        "--e": args.e,
+        "--mu": args.mu,
+    }
+    missing = [flag for flag, value in required.items() if value is None]
+    if missing:
+        raise ValueError(f"missing {', '.join(missing)} (or give --input/--output)")
+    key = (
+        args.kn,
+        args.rho_p,
+        args.sigma,
+        args.e,
+        args.mu,
+        args.beta0,
+        args.phic,
+        args.effects,
+        args.radial,
+        args.restitution,
+    )
+    model = model_from_key(key)
+    out = model.evaluate(args.phi, args.shear_rate, args.div_u)
+    values: dict[str, object] = {
+        "T": float(out.T),
+        "p": float(out.p),
+        "s": float(out.s),
+        "ratio": float(out.ratio),
+        "L": float(out.L),
+        "regime": str(out.regime),
+        "collision_frequency": float(out.collision_frequency),
+        "pPrime": float(out.p_prime),
+        "nu": float(out.nu),
+        "phic": model.phic,
+        "epsilon": model.epsilon,
+        "J": model.pair_correction,
+        "contact_duration": model.contact_duration,
+        "T_star": float(out.T_star),
+        "p_star": float(out.p_star),
+        "s_star": float(out.s_star),
+    }
+    if args.kn is not None and args.shear_rate > 0:
+        values["kappa_star"] = kappa_star(args.kn, args.rho_p, args.sigma, args.shear_rate)
+    if args.json:
+        print(json.dumps({k: (v if isinstance(v, str) else float(v)) for k, v in values.items()}))
+    else:
+        for name, value in values.items():
+            print(f"{name:20s} {format_value(value)}")
+    return 0

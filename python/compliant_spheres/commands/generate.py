@@ -1,0 +1,28 @@
+"""`compliant-spheres generate`: write a scene's OpenFOAM case."""
+
+from __future__ import annotations
+
+import argparse
+from pathlib import Path
+
+
+def register(commands: argparse._SubParsersAction) -> None:
+    """`generate`: write a scene's case without running it."""
+    parser = commands.add_parser(
+        "generate",
+        help="write the OpenFOAM case of a scene (no run)",
+        description="Validate SCENE and write its twoPhaseEulerFoam case (0/, constant/, system/, scene).",
+    )
+    parser.add_argument("scene", type=Path, help="scene file (TOML)")
+    parser.add_argument("--case", type=Path, required=True, help="case folder to write (replaced if present)")
+    parser.set_defaults(handler=handle)
+
+
+def handle(args: argparse.Namespace) -> int:
+    """Handle `generate`."""
+    from ..harness.pipeline import prepare_case
+    from ..harness.scene import load_scene
+
+    scene = load_scene(args.scene)
+    print(prepare_case(scene, args.case))
+    return 0

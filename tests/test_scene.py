@@ -1,0 +1,33 @@
+"""Scene files: validation, defaults, and the copy a case carries (round trip)."""
+
+from __future__ import annotations
+
+import tomllib
+from pathlib import Path
+
+import pytest
+
+from compliant_spheres.harness.scene import load_scene, scene_from_dict
+from compliant_spheres.harness.scene_file import scene_to_toml
+
+
+def test_tutorial_scene_round_trips(project_root: Path) -> None:
+    """scene → TOML → scene gives the same scene (every section, kn from kappa_star)."""
+    scene = load_scene(project_root / "tutorials" / "homogeneousShear" / "scene.toml")
+    again = scene_from_dict(tomllib.loads(scene_to_toml(scene)))
+    assert again == scene
+    assert scene.kappa_star == pytest.approx(1e5, rel=1e-12)
+    assert scene.flow.phi == 0.60 and scene.flow.shear_rate == pytest.approx(10.0)
+
+
+def test_unknown_kind_and_section() -> None:
+    """Unknown kinds and sections are named with the known ones."""
+    material = {"sigma": 1e-3, "rho_p": 2500.0, "e": 0.7, "mu": 0.5, "kn": 1.0}
+    with pytest.raises(ValueError, match=r"scene.kind = 'vortex' .*homogeneousShear"):
+        scene_from_dict({"scene": {"kind": "vortex"}, "material": material})
+    with pytest.raises(ValueError, match=r"unknown section \[meshes\]"):
+        scene_from_dict({"material": material, "meshes": {}})
+    with pytest.raises(ValueError, match=r"flow.phi = 1.2 is out of range"):
+        scene_from_dict({"material": material, "flow": {"phi": 1.2}})
+    with pytest.raises(ValueError, match=r"material.kn = None .*compliance"):
+        scene_from_dict({"material": {"sigma": 1e-3, "rho_p": 2.0, "e": 0.7, "mu": 0.5}})
