@@ -207,3 +207,17 @@ def test_help(command: list[str]) -> None:
     """Every command has a --help."""
     done = run(*command, "--help")
     assert done.returncode == 0 and "usage: compliant-spheres" in done.stdout
+
+
+def test_generate_keeps_results_unless_overwrite(tmp_path: Path, project_root: Path) -> None:
+    """`generate` refuses to replace a case holding a run's time folders without --overwrite."""
+    scene = str(project_root / "tutorials" / "homogeneousShear" / "scene.toml")
+    case = tmp_path / "case"
+    assert run("generate", scene, "--case", str(case)).returncode == 0
+    (case / "0.005").mkdir()
+    (case / "0.005" / "U.particles").write_text("kept")
+    refused = run("generate", scene, "--case", str(case))
+    assert refused.returncode != 0 and "--overwrite" in refused.stderr
+    assert (case / "0.005" / "U.particles").read_text() == "kept"
+    assert run("generate", scene, "--case", str(case), "--overwrite").returncode == 0
+    assert not (case / "0.005").exists() and (case / "system" / "controlDict").is_file()

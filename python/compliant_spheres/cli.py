@@ -13,7 +13,19 @@ from collections.abc import Sequence
 
 from .table import RowError
 
-COMMANDS: tuple[str, ...] = ("evaluate", "curves", "generate", "run", "check", "sweep")
+COMMANDS: tuple[str, ...] = (
+    "evaluate",
+    "curves",
+    "generate",
+    "run",
+    "check",
+    "sweep",
+    "plan",
+    "dem",
+    "dem_compare",
+    "settled_bed",
+    "hard_cases",
+)
 
 
 def build_parser() -> argparse.ArgumentParser:

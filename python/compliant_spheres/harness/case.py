@@ -44,6 +44,8 @@ def model_coefficients(scene: Scene) -> dict[str, Any]:
         coeffs["E"] = m.youngs_modulus
     if m.phic is not None:
         coeffs["phic"] = m.phic
+    if options.full_pressure_gradient == "on":  # written only when on: other cases stay as they were
+        coeffs["fullPressureGradient"] = "on"
     return coeffs
 
 

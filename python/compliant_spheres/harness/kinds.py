@@ -11,7 +11,7 @@ from collections.abc import Callable
 from dataclasses import dataclass
 from typing import Any
 
-from . import homogeneous_shear
+from . import fluidised_bed_scene, homogeneous_shear, inclined_chute, settling_column, sheared_bed
 
 
 @dataclass(frozen=True)
@@ -28,4 +28,12 @@ SCENE_KINDS: dict[str, SceneKind] = {
     "homogeneousShear": SceneKind(
         homogeneous_shear.CouetteFlow, homogeneous_shear.write_geometry_and_fields, True
     ),
+    "settlingColumn": SceneKind(
+        settling_column.SettlingColumn, settling_column.write_geometry_and_fields, False
+    ),
+    "shearedBed": SceneKind(sheared_bed.ShearedBed, sheared_bed.write_geometry_and_fields, False),
+    "fluidisedBed": SceneKind(
+        fluidised_bed_scene.FluidisedBedFlow, fluidised_bed_scene.write_geometry_and_fields, False
+    ),
+    "inclinedChute": SceneKind(inclined_chute.ChuteFlow, inclined_chute.write_geometry_and_fields, False),
 }

@@ -46,10 +46,18 @@ def latest_time(case: Path) -> str:
     return max(times, key=float)
 
 
-def _cells(values: np.ndarray, count: int) -> np.ndarray:
+def _cells(values: np.ndarray, count: int, name: str) -> np.ndarray:
     """A uniform field comes back as one value; expand it to every cell."""
     values = np.atleast_1d(np.asarray(values, dtype=float))
-    return np.full(count, values[0]) if values.size == 1 else values
+    if values.size == 1:
+        return np.full(count, values[0])
+    if values.size != count:
+        # fluidfoam 0.3.1 reads no values from OpenFOAM's one-line short lists (<= 10 cells)
+        raise ValueError(
+            f"{name}: read {values.size} values for {count} cells (fluidfoam cannot read fields of "
+            "10 cells or fewer, which OpenFOAM writes on one line: use a larger mesh)"
+        )
+    return values
 
 
 def read_fields(case: Path, time: str | None = None) -> CaseFields:
@@ -58,7 +66,13 @@ def read_fields(case: Path, time: str | None = None) -> CaseFields:
     time = time or latest_time(case)
     velocity = np.atleast_2d(readvector(str(case), time, "U.particles", verbose=False))
     count = velocity.shape[1]
+    if count == 0:
+        raise ValueError(
+            f"U.particles: no values read from {case}/{time} (fluidfoam cannot read fields of 10 "
+            "cells or fewer, which OpenFOAM writes on one line: use a larger mesh)"
+        )
     values = {
-        key: _cells(readscalar(str(case), time, name, verbose=False), count) for key, name in SCALARS.items()
+        key: _cells(readscalar(str(case), time, name, verbose=False), count, name)
+        for key, name in SCALARS.items()
     }
     return CaseFields(time=time, U=velocity, **values)

@@ -118,14 +118,18 @@ def run_step(
     return time.perf_counter() - start
 
 
-def run_case(case: Path, end_time: float, ranks: int = 1, progress: bool = False) -> RunRecord:
-    """Mesh and solve a generated case, in parallel when ranks > 1."""
+def run_case(
+    case: Path, end_time: float, ranks: int = 1, progress: bool = False, mesh: bool = True
+) -> RunRecord:
+    """Mesh and solve a generated case, in parallel when ranks > 1 (mesh False: keep mesh and
+    decomposition, and carry on from the latest time: a resumed run)."""
     case = Path(case)
     record = RunRecord(case)
-    steps: list[tuple[str, list[str], float | None]] = [("blockMesh", ["blockMesh"], None)]
+    steps: list[tuple[str, list[str], float | None]] = [("blockMesh", ["blockMesh"], None)] if mesh else []
     if ranks > 1:
+        if mesh or not (case / "processor0").is_dir():
+            steps.append(("decomposePar", ["decomposePar", "-force"], None))
         steps += [
-            ("decomposePar", ["decomposePar", "-force"], None),
             (
                 SOLVER,
                 ["mpirun", "--allow-run-as-root", "--oversubscribe", "-np", str(ranks), SOLVER, "-parallel"],

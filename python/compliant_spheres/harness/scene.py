@@ -8,12 +8,13 @@ from __future__ import annotations
 
 import math
 import tomllib
-from dataclasses import dataclass, field, fields
+from dataclasses import dataclass, field, fields, replace
 from pathlib import Path
 from typing import Any
 
 from ..model import Closures, CompliantSpheres, Effects, Limiters, Material, SolveControls
 from .kinds import SCENE_KINDS
+from .plan import PlanSpec, plan_effects, plan_from_table
 
 
 @dataclass(frozen=True)
@@ -64,6 +65,15 @@ class ModelOptions:
     phic_gap: float = 1e-3
     tolerance: float = 1e-14
     max_iterations: int = 100
+    full_pressure_gradient: str = "off"  # "on": the model adds grad(p) - pPrime grad(alpha)
+
+    def __post_init__(self) -> None:
+        """The one switch checked here (the rest by the reference model)."""
+        if self.full_pressure_gradient not in ("on", "off"):
+            raise ValueError(
+                f"model.full_pressure_gradient = {self.full_pressure_gradient!r} is out of range; "
+                "admissible: on, off"
+            )
 
 
 @dataclass(frozen=True)
@@ -79,6 +89,7 @@ class Scene:
     mesh: Mesh = field(default_factory=Mesh)
     numerics: Numerics = field(default_factory=Numerics)
     parallel: Parallel = field(default_factory=Parallel)
+    plan: PlanSpec | None = None  # [plan]: expected ranges + tolerance (plan.py)
 
     def reference(self, strict: bool = False) -> CompliantSpheres:
         """The Python reference model of this scene (CFD mode: rigid spheres limited, ν capped)."""
@@ -193,7 +204,7 @@ def _material(raw: dict[str, Any], shear_rate: float) -> Material:
 
 def scene_from_dict(raw: dict[str, Any], default_name: str = "scene") -> Scene:
     """Validate a parsed TOML document into a Scene (raises ValueError naming the key)."""
-    known = {"scene", "material", "flow", *SECTIONS}
+    known = {"scene", "material", "flow", "plan", *SECTIONS}
     for key in raw:
         if key not in known:
             raise ValueError(f"unknown section [{key}]; known: {', '.join(sorted(known))}")
@@ -208,8 +219,12 @@ def scene_from_dict(raw: dict[str, Any], default_name: str = "scene") -> Scene:
     parts["flow"] = _section(raw, "flow", SCENE_KINDS[kind].flow)
     _check_ranges(parts["fluid"], parts["mesh"], parts["numerics"], parts["parallel"])
     material = _material(raw, parts["flow"].shear_rate)
-    scene = Scene(name=str(header.get("name", default_name)), kind=kind, material=material, **parts)
+    plan = plan_from_table(raw["plan"]) if "plan" in raw else None
+    scene = Scene(
+        name=str(header.get("name", default_name)), kind=kind, material=material, plan=plan, **parts
+    )
     try:
+        scene = _resolve_planned_effects(scene)
         Effects.parse(scene.model.effects)
         scene.reference()  # every model rule of MODEL.md, before any case is written
     except ValueError as error:
@@ -217,6 +232,18 @@ def scene_from_dict(raw: dict[str, Any], default_name: str = "scene") -> Scene:
         section = "material" if name in (*MATERIAL_KEYS, "epsilon") else "model"
         raise ValueError(f"{section}.{error}") from None
     return scene
+
+
+def _resolve_planned_effects(scene: Scene) -> Scene:
+    """`[model] effects = "plan"`: the planner's smallest set over the [plan] ranges (plan.py)."""
+    if scene.model.effects != "plan":
+        return scene
+    if scene.plan is None:
+        raise ValueError('model.effects = "plan" needs a [plan] table (phi, shear_rate, tolerance)')
+    closures = Closures(scene.model.radial, scene.model.restitution)
+    limiters = Limiters(rcp_gap=scene.model.rcp_gap, phic_gap=scene.model.phic_gap)
+    chosen = plan_effects(scene.material, scene.plan, closures, limiters).effects
+    return replace(scene, model=replace(scene.model, effects=chosen.spelling()))
 
 
 def load_scene(path: Path) -> Scene:

@@ -39,7 +39,20 @@ def scene_to_toml(scene: Scene) -> str:
             value = getattr(part, f.name)
             if value is not None:
                 lines.append(f"{f.name} = {_toml_value(value)}")
+    if scene.plan is not None:
+        lines += ["", "[plan]"] + [
+            f"{key} = {_toml_plan_value(v)}" for key, v in scene.plan.to_table().items()
+        ]
     return "\n".join(lines) + "\n"
+
+
+def _toml_plan_value(value: Any) -> str:
+    """A TOML literal for a [plan] entry: a scalar, a range [lo, hi] or a table {p, s, T}."""
+    if isinstance(value, list):
+        return "[" + ", ".join(_toml_value(v) for v in value) + "]"
+    if isinstance(value, dict):
+        return "{ " + ", ".join(f"{k} = {_toml_value(v)}" for k, v in value.items()) + " }"
+    return _toml_value(value)
 
 
 def write_case_scene(scene: Scene, case: Path) -> Path:

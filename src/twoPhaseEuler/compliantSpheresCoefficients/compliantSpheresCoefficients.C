@@ -5,6 +5,8 @@
 #include "compliantSpheresCoefficients.H"
 #include "wordList.H"
 #include "ITstream.H"
+#include "OStringStream.H"
+#include "Switch.H"
 
 #include <cmath>
 #include <limits>
@@ -26,7 +28,7 @@ const char* const knownKeywords[] =
 {
     "sigma", "rhoP", "e", "mu", "beta0", "kn", "E", "phic", "effects",
     "radialDistribution", "effectiveRestitution", "rcpGap", "phicGap",
-    "nuMax", "tolerance", "maxIterations", "Prt"
+    "nuMax", "tolerance", "maxIterations", "fullPressureGradient", "Prt"
 };
 
 const char* const effectNames =
@@ -256,6 +258,45 @@ void Foam::compliantSpheresCoefficients::readClosures()
 }
 
 
+void Foam::compliantSpheresCoefficients::readFullPressureGradient()
+{
+    // Opt-in, off by default: without it the solver sees the particle
+    // pressure only as pPrime grad(alpha) (compliantSpheresModel.H)
+    if (!dict_.found("fullPressureGradient", keyType::LITERAL))
+    {
+        return;
+    }
+    const char* const admissible =
+        "; admissible: on or off (or yes/no, true/false)";
+    ITstream& is = dict_.lookup("fullPressureGradient", keyType::LITERAL);
+    if (is.size() != 1 || !is[0].isWord())
+    {
+        OStringStream given;
+        forAll(is, i)
+        {
+            given << (i ? " " : "") << is[i];
+        }
+        fail
+        (
+            "fullPressureGradient",
+            "fullPressureGradient = " + given.str() + " is out of range"
+          + admissible
+        );
+    }
+    const word value = is[0].wordToken();
+    const Switch sw(value, true);
+    if (!sw.valid())
+    {
+        fail
+        (
+            "fullPressureGradient",
+            "fullPressureGradient = " + value + " is out of range" + admissible
+        );
+    }
+    fullPressureGradient_ = bool(sw);
+}
+
+
 // * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
 
 Foam::compliantSpheresCoefficients::compliantSpheresCoefficients
@@ -265,7 +306,8 @@ Foam::compliantSpheresCoefficients::compliantSpheresCoefficients
     const scalar phaseDensity
 )
 :
-    dict_(dict)
+    dict_(dict),
+    fullPressureGradient_(false)
 {
     const scalar unset = std::numeric_limits<scalar>::quiet_NaN();
 
@@ -333,6 +375,8 @@ Foam::compliantSpheresCoefficients::compliantSpheresCoefficients
         );
     }
     solveControls_.maxIterations = int(maxIterations);
+
+    readFullPressureGradient();
 }
 
 

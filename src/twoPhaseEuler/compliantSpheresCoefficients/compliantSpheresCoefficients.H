@@ -32,6 +32,7 @@ Description
         rcpGap               | delta below 0.64 for B           | 1e-4
         phicGap              | gap below phic for rigid g0      | 1e-3
         nuMax                | cap on nu [m^2/s]                | 1e3
+        fullPressureGradient | also apply grad(p) - pPrime grad(alpha) | off
         tolerance            | T-solve tolerance                | 1e-14
         maxIterations        | T-solve iteration cap            | 100
     \endtable
@@ -78,6 +79,9 @@ class compliantSpheresCoefficients
         ::compliantSpheres::Limiters limiters_;
         ::compliantSpheres::SolveControls solveControls_;
 
+        //- Add the part of grad(p) the solver misses (compliantSpheresModel.H)
+        bool fullPressureGradient_;
+
 
     // Private Member Functions
 
@@ -113,6 +117,9 @@ class compliantSpheresCoefficients
 
         //- The two closure selections
         void readClosures();
+
+        //- The switch fullPressureGradient (on/off; default off)
+        void readFullPressureGradient();
 
 
 public:
@@ -159,6 +166,11 @@ public:
         const ::compliantSpheres::SolveControls& solveControls() const
         {
             return solveControls_;
+        }
+
+        bool fullPressureGradient() const
+        {
+            return fullPressureGradient_;
         }
 };
 

@@ -97,6 +97,7 @@ void Foam::RASModels::compliantSpheresModel::readCoefficients()
         this->coeffDict_, phaseDiameter, phaseDensity
     );
     model_ = coefficients.model();
+    fullPressureGradient_ = coefficients.fullPressureGradient();
 
     const ::compliantSpheres::Material& material = model_->material();
     Info<< typeName << ": phase " << phase_.name()
@@ -117,6 +118,8 @@ void Foam::RASModels::compliantSpheresModel::readCoefficients()
            (
                model_->closures().restitution
            )
+        << ", fullPressureGradient "
+        << (fullPressureGradient_ ? "on" : "off")
         << nl
         << typeName << ": epsilon " << model_->effectiveRestitution()
         << ", phic " << model_->criticalVolumeFraction()
@@ -444,11 +447,24 @@ Foam::RASModels::compliantSpheresModel::divDevRhoReff
         IOobject::groupName("alphaRhoNu", U.group()),
         this->alpha_*this->rho_*this->nut_
     );
-    return
+    tmp<fvVectorMatrix> tEqn
     (
       - fvm::laplacian(viscosity, U)
       - fvc::div(viscosity*dev2(T(fvc::grad(U))))
     );
+    if (fullPressureGradient_)
+    {
+        // The solver applies the force -pPrime grad(alpha) (in its pressure
+        // equation, implicitly in alpha); the rest of -grad(p), from the
+        // gradients of u' and T at fixed alpha, enters here, explicit (p of
+        // the last correct()), as cell-centred gradients. (The same
+        // difference built on the faces, snGrad(p) - pPrime snGrad(alpha),
+        // cancels the solver's implicit face term explicitly and diverges
+        // in the first steps of tutorials/inclinedChute.)
+        tEqn.ref() +=
+            fvc::grad(pParticle_) - pPrime_*fvc::grad(this->alpha_);
+    }
+    return tEqn;
 }
 
 

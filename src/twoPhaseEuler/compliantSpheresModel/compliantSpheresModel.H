@@ -71,6 +71,12 @@ Usage
     (from gradients of u' or T) do not act on the flow; set the phase's
     alphaMax in phaseProperties above the largest alpha expected (above
     phic in jammed flows) and use implicitPhasePressure yes.
+    With `fullPressureGradient on;` in compliantSpheresCoeffs (default
+    off) divDevRhoReff also returns the explicit term
+    grad(p) - pPrime grad(alpha), so that the particles feel the whole
+    grad(p): the solver's pPrime grad(alpha) plus the part from the
+    gradients of u' and T at fixed alpha (in a chute flow at uniform alpha
+    it is all of the weight's support; tutorials/inclinedChute).
 
 SourceFiles
     compliantSpheresModel.C
@@ -113,6 +119,10 @@ class compliantSpheresModel
 
         //- The core model, constructed from compliantSpheresCoeffs
         autoPtr<::compliantSpheres::Model> model_;
+
+        //- fullPressureGradient: add grad(p) - pPrime grad(alpha) to the
+        //  particle momentum (see Description)
+        bool fullPressureGradient_ = false;
 
 
         // Fields of the local state (see Description)

@@ -1,0 +1,82 @@
+"""`compliant-spheres plan`: the smallest set of effects a scene needs (harness/plan.py)."""
+
+from __future__ import annotations
+
+import argparse
+import json
+from dataclasses import replace
+from pathlib import Path
+
+
+def register(commands: argparse._SubParsersAction) -> None:
+    """`plan`: choose the effects of a scene from its [plan] ranges and tolerance."""
+    parser = commands.add_parser(
+        "plan",
+        help="choose the smallest set of effects within a scene's tolerance (its [plan] table)",
+        description=(
+            "Evaluate every admissible effects set with the Python reference on a grid over the "
+            "scene's [plan] ranges of phi, u' (and div u); print, per effect, the max relative error "
+            "of p, s, T if it is dropped, whether it is kept and why, and the chosen set. With --case, "
+            "write the scene's case with only the kept effects. (A scene with [model] effects = "
+            '"plan" gets the same set whenever it is loaded, e.g. by generate and run.)'
+        ),
+    )
+    parser.add_argument("scene", type=Path, help="scene file (TOML) with a [plan] table")
+    parser.add_argument(
+        "--case", type=Path, help="also write the case with the kept effects into this folder"
+    )
+    parser.add_argument("--json", action="store_true", help="print the plan as JSON instead of a table")
+    parser.set_defaults(handler=handle)
+
+
+def handle(args: argparse.Namespace) -> int:
+    """Handle `plan`."""
+    from ..harness.plan import format_plan, plan_effects
+    from ..harness.scene import load_scene
+    from ..model import Closures, Limiters
+
+    scene = load_scene(args.scene)
+    if scene.plan is None:
+        raise ValueError(f"{args.scene}: no [plan] table (phi, shear_rate, tolerance) to plan from")
+    options = scene.model
+    plan = plan_effects(
+        scene.material,
+        scene.plan,
+        Closures(options.radial, options.restitution),
+        Limiters(rcp_gap=options.rcp_gap, phic_gap=options.phic_gap),
+    )
+    if args.json:
+        print(json.dumps(plan_to_json(plan), indent=2))
+    else:
+        print(format_plan(plan))
+    if args.case is not None:
+        from ..harness.pipeline import prepare_case
+
+        planned = replace(scene, model=replace(options, effects=plan.effects.spelling()))
+        print(f"case with effects {plan.effects.spelling()}: {prepare_case(planned, args.case)}")
+    return 0
+
+
+def plan_to_json(plan) -> dict:
+    """The plan as plain data (inf errors as the string "inf")."""
+
+    def number(value: float) -> float | str:
+        """JSON has no infinity."""
+        return value if value != float("inf") else "inf"
+
+    return {
+        "effects": plan.effects.spelling(),
+        "errors": {q: number(v) for q, v in plan.chosen.errors.items()},
+        "tolerance": plan.spec.tolerance,
+        "decisions": [
+            {
+                "effect": row.effect,
+                "errors_if_dropped": {q: number(v) for q, v in row.alone.errors.items()},
+                "kept": row.kept,
+                "why": row.why,
+            }
+            for row in plan.decisions
+        ],
+        "subsets_tried": plan.subsets_tried,
+        "states": plan.states,
+    }

@@ -1,0 +1,65 @@
+"""Figs 5–7 (the reference curves by κ*) with the DEM points and their error bars on top."""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Sequence
+from pathlib import Path
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt
+
+from ..curves import compute_curves
+from ..model import critical_volume_fraction
+from ..plots import FIGURES
+
+
+def dem_figures(finished: Sequence[dict], e: float, mu: float, out: Path) -> list[Path]:
+    """One PNG per quantity: a model curve per κ* of the DEM points, the points in the same colour."""
+    out = Path(out)
+    out.mkdir(parents=True, exist_ok=True)
+    kappas = sorted({r["kappa_star"] for r in finished})
+    curves = [c for c in compute_curves(e, mu, kappas) if c.kappa_star is not None]
+    colours = plt.cm.viridis([i / max(len(kappas) - 1, 1) * 0.8 for i in range(len(kappas))])
+    phic = critical_volume_fraction(mu)
+    written = []
+    for filename, quantity, axis_label, logarithmic in FIGURES:
+        figure, axes = plt.subplots(figsize=(6.4, 4.8))
+        for curve, colour in zip(curves, colours, strict=True):
+            exponent = round(math.log10(curve.kappa_star))
+            axes.plot(
+                curve.phi,
+                getattr(curve, quantity),
+                "-",
+                color=colour,
+                label=rf"model $\kappa^*=10^{exponent}$",
+            )
+            points = sorted(
+                (r for r in finished if r["kappa_star"] == curve.kappa_star), key=lambda r: r["phi"]
+            )
+            axes.errorbar(
+                [r["phi"] for r in points],
+                [r["means"][quantity]["value"] for r in points],
+                yerr=[r["means"][quantity]["error"] for r in points],
+                fmt="o",
+                color=colour,
+                markeredgecolor="black",
+                capsize=3,
+                label=rf"DEM (LAMMPS) $\kappa^*=10^{exponent}$",
+            )
+        axes.axvline(phic, color="grey", linestyle=":", label=rf"$\phi_c = {phic:.3f}$")
+        if logarithmic:
+            axes.set_yscale("log")
+        axes.set_xlim(0.48, 0.64)
+        axes.set_xlabel(r"$\phi$")
+        axes.set_ylabel(axis_label)
+        axes.set_title(f"DEM against the model, e = {e}, μ = {mu}")
+        axes.legend(fontsize=8)
+        figure.tight_layout()
+        path = out / filename.replace(".png", "_dem.png")
+        figure.savefig(path, dpi=120)
+        plt.close(figure)
+        written.append(path)
+    return written

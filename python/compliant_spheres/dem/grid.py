@@ -1,0 +1,94 @@
+"""A set of DEM points: one homogeneous-shear scene per (κ*, φ), each in its own folder."""
+
+from __future__ import annotations
+
+import json
+import tomllib
+from collections.abc import Sequence
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Any
+
+from ..harness.scene_file import _toml_value
+from .point import POINT_FILE, describe, read_results, run_point
+from .scene import DemScene, dem_scene_from_dict
+
+DEFAULT_PHIS: tuple[float, ...] = (0.50, 0.54, 0.56, 0.58, 0.60, 0.62)
+DEFAULT_KAPPAS: tuple[float, ...] = (1e4, 1e5)
+# σ = 1 mm glass-like beads sheared at u' = 10/s: any (σ, ρp, u') gives the same p*, s*, T*.
+BASE_SCENE: dict[str, Any] = {
+    "scene": {"kind": "homogeneousShear"},
+    "material": {"sigma": 1e-3, "rho_p": 2500.0},
+    "flow": {"wall_velocity": 0.1, "gap": 0.01},
+}
+
+
+@dataclass(frozen=True)
+class GridPoint:
+    """One point of the set: where it lives and its scene."""
+
+    name: str
+    folder: Path
+    scene: DemScene
+
+
+def point_name(kappa: float, phi: float) -> str:
+    """Folder name of a point, e.g. kappa1e+04_phi0.560."""
+    return f"kappa{kappa:.0e}_phi{phi:.3f}"
+
+
+def _to_toml(raw: dict[str, dict[str, Any]]) -> str:
+    """TOML text of a two-level table of scalars."""
+    lines = []
+    for section, table in raw.items():
+        lines += [f"[{section}]", *(f"{key} = {_toml_value(value)}" for key, value in table.items()), ""]
+    return "\n".join(lines)
+
+
+def grid_points(
+    out: Path,
+    e: float,
+    mu: float,
+    kappas: Sequence[float],
+    phis: Sequence[float],
+    dem: dict[str, Any],
+    base: Path | None = None,
+) -> list[GridPoint]:
+    """The scenes of the κ* × φ grid (from `base`'s material and flow if given), validated."""
+    template = tomllib.loads(Path(base).read_text()) if base is not None else BASE_SCENE
+    points = []
+    for kappa in kappas:
+        for phi in phis:
+            name = point_name(kappa, phi)
+            raw = {section: dict(table) for section, table in template.items() if section != "dem"}
+            raw["scene"] = {**raw.get("scene", {}), "name": name}
+            material = {k: v for k, v in raw.get("material", {}).items() if k not in ("kn", "youngs_modulus")}
+            raw["material"] = {**material, "e": e, "mu": mu, "kappa_star": kappa}
+            raw["flow"] = {**raw.get("flow", {}), "phi": phi}
+            raw["dem"] = {**template.get("dem", {}), **dem}
+            text = _to_toml(raw)
+            points.append(GridPoint(name, Path(out) / name, dem_scene_from_dict(raw, name, text)))
+    return points
+
+
+def run_grid(
+    points: Sequence[GridPoint], run: bool, rerun: bool, progress: bool
+) -> list[tuple[GridPoint, dict]]:
+    """Run (or resume) each point in turn, or only read the finished ones; (point, results) pairs."""
+    finished = []
+    for point in points:
+        if run:
+            results = run_point(point.scene, point.folder, rerun, progress)
+        elif _same_point(point):
+            results = read_results(point.folder)
+        else:
+            results = None
+        if results is not None:
+            finished.append((point, results))
+    return finished
+
+
+def _same_point(point: GridPoint) -> bool:
+    """Whether the folder holds this very point (its point.json equals the scene's description)."""
+    path = point.folder / POINT_FILE
+    return path.is_file() and json.loads(path.read_text()) == describe(point.scene)[0]

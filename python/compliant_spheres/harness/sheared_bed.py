@@ -1,0 +1,109 @@
+"""A packed bed under gravity sheared by its top wall: a sheared layer above an unsheared jammed plug.
+
+x: along the flow, periodic; y: up, across the gap H, the bottom wall at rest, the top wall moving
+at U; gravity −y; z: one cell, empty. The bed starts at rest in the reference's static elastic
+equilibrium (settling_column.hydrostatic_profile with its top at the top wall: φ(H) = φc, p_el
+growing with depth as the weight above). At steady state the shear stress s is uniform across the
+gap; the rate-independent yield stress η p_el (MODEL.md "Jammed regime") grows with depth, so below
+the depth where η p_el exceeds s the packing does not yield: u' → 0, ν = s/(ρp φ u') is unbounded
+and capped at ν_max — an unsheared jammed plug under a sheared layer.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+from pathlib import Path
+from typing import TYPE_CHECKING
+
+import numpy as np
+
+from .foam_files import dimensions, nonuniform_vectors, uniform, write_dictionary, write_field
+from .homogeneous_shear import WALLS, block_mesh_dict, boundary, cell_centres_y
+from .settling_column import integrate_down
+
+if TYPE_CHECKING:
+    from .scene import Scene
+
+
+@dataclass(frozen=True)
+class ShearedBed:
+    """The [flow] of shearedBed: walls `gap` apart, the top one at `wall_velocity`, gravity `g` down."""
+
+    wall_velocity: float = 0.05  # m/s
+    gap: float = 0.01  # m
+    g: float = 9.81  # m/s²
+
+    def __post_init__(self) -> None:
+        """The admissible ranges."""
+        if not self.wall_velocity >= 0.0:
+            raise ValueError(f"flow.wall_velocity = {self.wall_velocity!r} is out of range; admissible: >= 0")
+        if not self.gap > 0.0:
+            raise ValueError(f"flow.gap = {self.gap!r} is out of range; admissible: > 0")
+        if not self.g > 0.0:
+            raise ValueError(f"flow.g = {self.g!r} is out of range; admissible: > 0")
+
+    @property
+    def shear_rate(self) -> float:
+        """The mean shear rate U/H (what `kappa_star` in [material] refers to)."""
+        return self.wall_velocity / self.gap
+
+
+def static_bed(scene: Scene) -> np.ndarray:
+    """φ per cell of the reference's static bed whose top (φ = φc, p = 0) is the top wall."""
+    return integrate_down(scene, scene.flow.gap, cell_centres_y(scene))[0]
+
+
+def write_geometry_and_fields(scene: Scene, case: Path) -> tuple[float, float, float]:
+    """blockMeshDict (the Couette geometry) and the 0/ fields: static bed, at rest; gravity (0, −g, 0)."""
+    write_dictionary(case / "system" / "blockMeshDict", block_mesh_dict(scene))
+    phi = static_bed(scene)
+    walls = {
+        "bottom": {"type": "fixedValue", "value": uniform((0, 0, 0))},
+        "top": {"type": "fixedValue", "value": uniform((scene.flow.wall_velocity, 0, 0))},
+    }
+    zero_gradient = {wall: {"type": "zeroGradient"} for wall in WALLS}
+    calculated = {wall: {"type": "calculated", "value": uniform(0)} for wall in WALLS}
+    at_rest = nonuniform_vectors([(0.0, 0.0, 0.0)] * phi.size)
+    for phase in ("particles", "air"):
+        write_field(case, f"U.{phase}", "vector", dimensions(length=1, time=-1), at_rest, boundary(walls))
+        write_field(
+            case, f"T.{phase}", "scalar", dimensions(temperature=1), uniform(300), boundary(zero_gradient)
+        )
+    write_field(case, "alpha.particles", "scalar", dimensions(), _scalars(phi), boundary(zero_gradient))
+    write_field(case, "alpha.air", "scalar", dimensions(), _scalars(1 - phi), boundary(zero_gradient))
+    pressure = dimensions(mass=1, length=-1, time=-2)
+    p_walls = {wall: {"type": "calculated", "value": uniform(1e5)} for wall in WALLS}
+    write_field(case, "p", "scalar", pressure, uniform(1e5), boundary(p_walls))
+    flux = {wall: {"type": "fixedFluxPressure", "value": uniform(1e5)} for wall in WALLS}
+    write_field(case, "p_rgh", "scalar", pressure, uniform(1e5), boundary(flux))
+    write_field(
+        case, "nut.particles", "scalar", dimensions(length=2, time=-1), uniform(0), boundary(calculated)
+    )
+    write_field(
+        case,
+        "alphat.particles",
+        "scalar",
+        dimensions(mass=1, length=-1, time=-1),
+        uniform(0),
+        boundary(calculated),
+    )
+    return (0.0, -scene.flow.g, 0.0)
+
+
+def _scalars(values: np.ndarray):
+    """`nonuniform List<scalar> N (...)`."""
+    from PyFoam.Basics.DataStructures import Field
+
+    return Field([float(v) for v in values], name="List<scalar>")
+
+
+def yield_depth(scene: Scene, shear_stress: float) -> float:
+    """Depth below the top wall where the static bed's yield stress η p_el reaches shear_stress."""
+    y = cell_centres_y(scene)
+    phi, p = integrate_down(scene, scene.flow.gap, y)
+    model = scene.reference()
+    out = model.evaluate(phi, 1.0, 0.0)  # η = s/p is independent of u' in simple shear
+    yield_stress = np.asarray(out.ratio) * p
+    order = np.argsort(scene.flow.gap - y)
+    return float(np.interp(shear_stress, yield_stress[order], (scene.flow.gap - y)[order], right=math.inf))

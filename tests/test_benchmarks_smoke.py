@@ -1,0 +1,80 @@
+"""The accuracy–cost machinery of benchmarks/ on two tiny real runs (no timing is asserted)."""
+
+from __future__ import annotations
+
+import csv
+import re
+import subprocess
+import sys
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+BENCHMARKS = Path(__file__).resolve().parent.parent / "benchmarks"
+sys.path.insert(0, str(BENCHMARKS))
+
+import accuracy_cost  # noqa: E402
+from accuracy_cost_points import bed_profiles, profile_error  # noqa: E402
+from solver_log import seconds_per_step  # noqa: E402
+
+
+@pytest.fixture(scope="module")
+def study(tmp_path_factory: pytest.TempPathFactory) -> tuple[Path, list[dict[str, str]]]:
+    """The quick study: homogeneous shear at the tightest and the loosest T-solve tolerance."""
+    out = tmp_path_factory.mktemp("accuracy_cost")
+    accuracy_cost.study(["homogeneousShear"], out, {"homogeneousShear": 1, "fluidisedBed": 1}, quick=True)
+    with open(out / "accuracy_cost.csv", newline="") as handle:
+        return out, list(csv.DictReader(handle))
+
+
+def test_csv_has_the_columns_and_both_points(study: tuple[Path, list[dict[str, str]]]) -> None:
+    """Every documented column, one row per tolerance, the plot and the table written."""
+    out, rows = study
+    assert tuple(rows[0]) == accuracy_cost.COLUMNS
+    assert [(r["knob"], float(r["value"])) for r in rows] == [("tolerance", 1e-14), ("tolerance", 1e-2)]
+    assert (out / "accuracy_cost.png").stat().st_size > 0
+    assert "| tolerance |" in (out / "accuracy_cost.md").read_text()
+
+
+def test_loose_tolerance_costs_accuracy(study: tuple[Path, list[dict[str, str]]]) -> None:
+    """The tight solve agrees with the exact reference; the loose one is measurably worse."""
+    _, rows = study
+    tight, loose = (float(r["error"]) for r in rows)
+    assert tight < 1e-8
+    assert loose >= tight
+    assert loose > 1e-8
+
+
+def test_solver_log_per_step_time(study: tuple[Path, list[dict[str, str]]]) -> None:
+    """The CPU time per step read from a real log is positive, and too short a log is an error."""
+    out, _ = study
+    log = next((out / "cases").glob("*1e-14/log.twoPhaseEulerFoam"))
+    assert seconds_per_step(log, skip=2) > 0
+    with pytest.raises(ValueError, match="skip"):
+        seconds_per_step(log, skip=100)
+
+
+def test_profile_error_is_relative_and_bed_profiles_need_whole_bins() -> None:
+    """0 against itself, the larger of the α and Θ distances, and a clear error for uneven bins."""
+    reference = np.array([[1.0, 1.0], [2.0, 2.0]])
+    assert profile_error(reference, reference) == 0.0
+    assert profile_error(reference * np.array([[1.1], [1.0]]), reference) == pytest.approx(0.1)
+    with pytest.raises(ValueError, match="multiple"):
+        bed_profiles(Path("nonexistent"), (30, 201))
+
+
+def test_core_solve_profile_builds_and_splits_every_state(project_root: Path) -> None:
+    """The T-solve profile compiles (-Werror), its branch shares add up to 100 % and only the
+    quadratic branch takes no Newton step."""
+    output = subprocess.run(
+        [str(project_root / "benchmarks" / "core_solve_profile.sh"), "2000"],
+        capture_output=True,
+        text=True,
+        check=True,
+    ).stdout
+    rows = re.findall(r"^(no Newton step|cubic, d >= 0|cubic, d < 0)\s+([0-9.]+)%\s+([0-9.]+)", output, re.M)
+    assert [name for name, _, _ in rows] == ["no Newton step", "cubic, d >= 0", "cubic, d < 0"]
+    assert sum(float(share) for _, share, _ in rows) == pytest.approx(100, abs=0.2)
+    iterations = [float(mean) for _, _, mean in rows]
+    assert iterations[0] == 0 and min(iterations[1:]) >= 1

@@ -1,0 +1,154 @@
+"""The pointwise stress matrix (issue 5): hard states through the Python reference and the C++ core.
+
+The grid (compliant_spheres.stress_matrix): 24 effect sets × 4 closure pairs × 5 e × 4 μ ×
+11 κ* (compliant sets) on φ × u' × ∇·u, both sides of φc, 0.49, 0.64 − rcpGap and 0.64.
+Python pass (every state): no NaN/Inf outside `inadmissible`, T ≥ 0, p ≥ 0, p non-decreasing in φ
+at fixed u', ∇·u and material — except the documented step of Torquato's g0 at φ = 0.49 (its
+constant 5.69162 is 1.2e-6 below the dilute branch there: p falls by ≤ 1.2e-6 relative, measured
+and bounded here, not hidden). Cross pass (every 250th state, through both CSV tools): C++ = Python
+to 1e-10, regimes equal (so the inadmissible rigid states agree), and the ν-capped and rcp-limited
+states derived from the C++ outputs equal the Python reference's counts.
+"""
+
+from __future__ import annotations
+
+import csv
+import subprocess
+from pathlib import Path
+
+import numpy as np
+import pytest
+from test_cross_cpp_python import (  # the cross test's helpers: the g++ build and the CLI
+    COLUMNS,
+    COMPARED,
+    TOLERANCE,
+    cpp_utility,  # noqa: F401  (a fixture)
+    python_cli,
+    read_rows,
+    relative_difference,
+)
+
+from compliant_spheres import stress_matrix as matrix
+from compliant_spheres.model import Closures, CompliantSpheres, Effects, Limiters, Material
+
+CROSS_STRIDE = 250
+
+
+@pytest.fixture(scope="module")
+def python_summary() -> matrix.MatrixSummary:
+    """The Python pass over every state of the matrix."""
+    summary = matrix.run_python_matrix()
+    print(
+        f"\nstress matrix: {summary.states} states of {summary.models} models tried; counts {summary.counts}"
+    )
+    return summary
+
+
+def test_matrix_covers_the_issue(python_summary: matrix.MatrixSummary) -> None:
+    """Every axis the issue names is on the grid, and every regime and limiter is reached."""
+    assert python_summary.models == (16 * 11 + 8) * 4 * 5 * 4
+    assert python_summary.states == python_summary.models * matrix.states_per_model() > 2e7
+    assert min(matrix.PHIS) == 0 and max(matrix.PHIS) == 0.7
+    for point in (0.581, 0.587, 0.613, 0.634, 0.49, 0.64 - matrix.RCP_GAP, 0.64):
+        assert np.any(matrix.PHIS < point) and np.any(matrix.PHIS > point) and point in matrix.PHIS
+    assert {0.0, 1e-12, 1e4} <= set(matrix.SHEAR_RATES)
+    assert min(matrix.DIVERGENCES) < 0 < max(matrix.DIVERGENCES)
+    counts = python_summary.counts
+    assert counts["collisional"] and counts["jammed"] and counts["inadmissible"]
+    assert counts["rcp_limited"] and counts["nu_capped"] and python_summary.rigid_limited
+
+
+def test_no_nan_and_no_negative_outside_inadmissible(python_summary: matrix.MatrixSummary) -> None:
+    """No NaN/Inf in T, p, s, s/p, L, f, pPrime, ν; T ≥ 0 and p ≥ 0 everywhere admissible."""
+    assert not python_summary.nonfinite, python_summary.nonfinite[:5]
+    assert not python_summary.negative, python_summary.negative[:5]
+
+
+def test_pressure_non_decreasing_in_phi(python_summary: matrix.MatrixSummary) -> None:
+    """p(φ) never falls, except at Torquato's branch switch at 0.49 (by at most its 1.2e-6 step)."""
+    assert not python_summary.decreasing, python_summary.decreasing[:5]
+    # The step is real and as large as MODEL.md's rounded constant makes it
+    assert python_summary.torquato_steps > 0
+    assert 1.0e-6 < python_summary.largest_torquato_step <= matrix.TORQUATO_STEP
+    # Round-off of the T solve: decreases of a few ulp are counted apart, and stay that small
+    assert python_summary.largest_roundoff_drop < 1e-14
+
+
+def test_torquato_step_at_049_is_the_rounded_constant() -> None:
+    """The evidence of the one non-monotone point: g0 just below and at 0.49."""
+    material = Material(sigma=1.0, rho_p=1.0, e=0.7, mu=0.5)
+    rigid = CompliantSpheres(material, "none", Closures("Torquato"))
+    out = rigid.evaluate(np.array([0.49 - 1e-12, 0.49]), 1.0)
+    dilute = (2 - 0.49) / (2 * 0.51**3)
+    assert out.p[1] < out.p[0]
+    assert (out.p[0] - out.p[1]) / out.p[0] == pytest.approx((dilute - 5.69162) / dilute, rel=1e-4)
+
+
+def _write_states(path: Path, rows: list[list[str]]) -> None:
+    with open(path, "w", newline="") as handle:
+        writer = csv.writer(handle)
+        writer.writerow(COLUMNS)
+        writer.writerows(rows)
+
+
+def _python_limiters(rows: list[dict[str, str]]) -> tuple[int, int]:
+    """ν-capped (ν_max = matrix.NU_MAX) and rcp-limited counts of the Python reference on the rows."""
+    capped = rcp = 0
+    groups: dict[tuple, list[int]] = {}
+    for index, row in enumerate(rows):
+        key = (row["kn"], row["e"], row["mu"], row["effects"], row["radial"], row["restitution"])
+        groups.setdefault(key, []).append(index)
+    for (kn, e, mu, effects, radial, restitution), members in groups.items():
+        material = Material(1.0, 1.0, float(e), float(mu), kn=float(kn) if kn else None)
+        limiters = Limiters(rcp_gap=matrix.RCP_GAP, nu_max=matrix.NU_MAX)
+        model = CompliantSpheres(material, Effects.parse(effects), Closures(radial, restitution), limiters)
+        state = np.array([[float(rows[i][n]) for n in ("phi", "shear_rate", "div_u")] for i in members])
+        out = model.evaluate(state[:, 0], state[:, 1], state[:, 2])
+        sheared = (state[:, 0] > 0) & (state[:, 1] > 0)  # where ν = s/(ρp φ u') is defined
+        capped += int(np.count_nonzero(out.nu_capped & sheared))
+        rcp += int(np.count_nonzero(out.rcp_limited))
+    return capped, rcp
+
+
+def test_cpp_equals_python_on_the_matrix(project_root: Path, cpp_utility: Path, tmp_path: Path) -> None:  # noqa: F811
+    """Every 250th matrix state through both CSV tools: outputs to 1e-10, regimes and limiters equal."""
+    rows = matrix.csv_rows(CROSS_STRIDE)
+    states, cpp_out, python_out = tmp_path / "states.csv", tmp_path / "cpp.csv", tmp_path / "python.csv"
+    _write_states(states, rows)
+    cpp = subprocess.run(
+        [str(cpp_utility), "-input", str(states), "-output", str(cpp_out)], capture_output=True, text=True
+    )
+    assert cpp.returncode == 0, cpp.stderr
+    python = subprocess.run(
+        [python_cli(project_root), "evaluate", "--input", str(states), "--output", str(python_out)],
+        capture_output=True,
+        text=True,
+        timeout=600,
+    )
+    assert python.returncode == 0, python.stderr
+    cpp_rows, python_rows = read_rows(cpp_out), read_rows(python_out)
+    assert len(cpp_rows) == len(python_rows) == len(rows) > 1e5
+    print(f"\nstress matrix, C++ = Python: {len(rows)} states")
+
+    failures, regimes, derived_capped, derived_rcp = [], {}, 0, 0
+    for number, (ours, theirs) in enumerate(zip(cpp_rows, python_rows, strict=True), start=1):
+        regimes[ours["regime"]] = regimes.get(ours["regime"], 0) + 1
+        if ours["regime"] != theirs["regime"]:
+            failures.append(f"row {number}: regime {ours['regime']} vs {theirs['regime']}")
+            continue
+        for name in COMPARED:
+            difference = relative_difference(float(ours[name]), float(theirs[name]))
+            if not difference <= TOLERANCE:
+                failures.append(f"row {number}: {name} {ours[name]} vs {theirs[name]} ({difference:.3g})")
+        phi, shear = float(ours["phi"]), float(ours["shear_rate"])
+        # The C++ side's limiters, derived from its outputs and the contract's inputs:
+        # ν = s/(ρp φ u') (ρp = 1) above the cap; φ above 0.64 − rcpGap with correlation on
+        if ours["regime"] != "inadmissible":
+            derived_capped += phi > 0 and shear > 0 and float(ours["s"]) > matrix.NU_MAX * phi * shear
+            correlation = ours["effects"] == "all" or "correlation" in ours["effects"]
+            derived_rcp += correlation and phi > 0.64 - matrix.RCP_GAP
+    assert not failures, f"{len(failures)} disagreements, first: " + "; ".join(failures[:10])
+    assert set(regimes) == {"collisional", "jammed", "inadmissible"}, regimes
+    capped, rcp = _python_limiters(python_rows)
+    assert (derived_capped, derived_rcp) == (capped, rcp)
+    assert capped > 1000 and rcp > 1000, (capped, rcp)
