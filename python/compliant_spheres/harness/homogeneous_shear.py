@@ -14,7 +14,9 @@ from typing import TYPE_CHECKING
 
 import numpy as np
 
+from . import periodic_column as column
 from .foam_files import dimensions, nonuniform_vectors, uniform, write_dictionary, write_field
+from .periodic_column import ColumnPatches
 
 if TYPE_CHECKING:
     from .scene import Scene
@@ -43,61 +45,22 @@ class CouetteFlow:
         return self.wall_velocity / self.gap
 
 
-WALLS = ("bottom", "top")
+PATCHES = ColumnPatches()  # bottom, top, inlet/outlet
 
 
 def block_mesh_dict(scene: Scene) -> dict:
     """system/blockMeshDict: square cells, cells_along × cells_across × 1."""
-    height = scene.flow.gap
-    ny, nx = scene.mesh.cells_across, scene.mesh.cells_along
-    length = height * nx / ny
-    depth = height / ny
-    vertices = [
-        (0, 0, 0),
-        (length, 0, 0),
-        (length, height, 0),
-        (0, height, 0),
-        (0, 0, depth),
-        (length, 0, depth),
-        (length, height, depth),
-        (0, height, depth),
-    ]
-    return {
-        "convertToMeters": 1,
-        "vertices": [f"({x!r} {y!r} {z!r})" for x, y, z in vertices],
-        "blocks": [f"hex (0 1 2 3 4 5 6 7) ({nx} {ny} 1) simpleGrading (1 1 1)"],
-        "edges": [],
-        "boundary": [
-            "bottom",
-            {"type": "wall", "faces": ["(0 1 5 4)"]},
-            "top",
-            {"type": "wall", "faces": ["(3 7 6 2)"]},
-            "inlet",
-            {"type": "cyclic", "neighbourPatch": "outlet", "faces": ["(0 4 7 3)"]},
-            "outlet",
-            {"type": "cyclic", "neighbourPatch": "inlet", "faces": ["(1 2 6 5)"]},
-            "frontAndBack",
-            {"type": "empty", "faces": ["(0 3 2 1)", "(4 5 6 7)"]},
-        ],
-        "mergePatchPairs": [],
-    }
+    return column.block_mesh_dict(scene.flow.gap, scene.mesh.cells_across, scene.mesh.cells_along, PATCHES)
 
 
 def cell_centres_y(scene: Scene) -> np.ndarray:
     """y of every cell centre in blockMesh's order (x fastest, then y)."""
-    ny, nx = scene.mesh.cells_across, scene.mesh.cells_along
-    y = (np.arange(ny) + 0.5) * scene.flow.gap / ny
-    return np.repeat(y, nx)
+    return column.cell_centres_y(scene.flow.gap, scene.mesh.cells_across, scene.mesh.cells_along)
 
 
-def boundary(walls: dict, periodic: str = "cyclic") -> dict:
+def boundary(walls: dict) -> dict:
     """A boundaryField: given wall entries, cyclic inlet/outlet, empty front and back."""
-    return {
-        **walls,
-        "inlet": {"type": periodic},
-        "outlet": {"type": periodic},
-        "frontAndBack": {"type": "empty"},
-    }
+    return column.boundary(PATCHES, walls)
 
 
 def write_geometry_and_fields(scene: Scene, case: Path) -> tuple[float, float, float]:
@@ -106,45 +69,21 @@ def write_geometry_and_fields(scene: Scene, case: Path) -> tuple[float, float, f
     phi, wall_velocity = scene.flow.phi, scene.flow.wall_velocity
     profile = [(wall_velocity * y / scene.flow.gap, 0.0, 0.0) for y in cell_centres_y(scene)]
     moving = {
-        "bottom": {"type": "fixedValue", "value": uniform((0, 0, 0))},
-        "top": {"type": "fixedValue", "value": uniform((wall_velocity, 0, 0))},
+        PATCHES.bottom: {"type": "fixedValue", "value": uniform((0, 0, 0))},
+        PATCHES.top: {"type": "fixedValue", "value": uniform((wall_velocity, 0, 0))},
     }
-    zero_gradient = {wall: {"type": "zeroGradient"} for wall in WALLS}
-    calculated = {wall: {"type": "calculated", "value": uniform(0)} for wall in WALLS}
-    velocity = dimensions(length=1, time=-1)
+    zero_gradient = boundary(column.on_walls(PATCHES, {"type": "zeroGradient"}))
     for phase in ("particles", "air"):
-        write_field(case, f"U.{phase}", "vector", velocity, nonuniform_vectors(profile), boundary(moving))
         write_field(
-            case, f"T.{phase}", "scalar", dimensions(temperature=1), uniform(300), boundary(zero_gradient)
+            case,
+            f"U.{phase}",
+            "vector",
+            dimensions(length=1, time=-1),
+            nonuniform_vectors(profile),
+            boundary(moving),
         )
-    write_field(case, "alpha.particles", "scalar", dimensions(), uniform(phi), boundary(zero_gradient))
-    write_field(case, "alpha.air", "scalar", dimensions(), uniform(1 - phi), boundary(zero_gradient))
-    pressure = dimensions(mass=1, length=-1, time=-2)
-    write_field(
-        case,
-        "p",
-        "scalar",
-        pressure,
-        uniform(1e5),
-        boundary({wall: {"type": "calculated", "value": uniform(1e5)} for wall in WALLS}),
-    )
-    write_field(
-        case,
-        "p_rgh",
-        "scalar",
-        pressure,
-        uniform(1e5),
-        boundary({wall: {"type": "fixedFluxPressure", "value": uniform(1e5)} for wall in WALLS}),
-    )
-    write_field(
-        case, "nut.particles", "scalar", dimensions(length=2, time=-1), uniform(0), boundary(calculated)
-    )
-    write_field(
-        case,
-        "alphat.particles",
-        "scalar",
-        dimensions(mass=1, length=-1, time=-1),
-        uniform(0),
-        boundary(calculated),
-    )
+    write_field(case, "alpha.particles", "scalar", dimensions(), uniform(phi), zero_gradient)
+    write_field(case, "alpha.air", "scalar", dimensions(), uniform(1 - phi), zero_gradient)
+    column.write_temperatures(case, PATCHES)
+    column.write_pressure_and_model_fields(case, PATCHES)
     return (0.0, 0.0, 0.0)

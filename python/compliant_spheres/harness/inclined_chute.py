@@ -27,13 +27,15 @@ from typing import TYPE_CHECKING
 import numpy as np
 from PyFoam.Basics.DataStructures import Field
 
+from . import periodic_column as column
 from .chute_profile import ChuteProfile, chute_profile
-from .foam_files import dimensions, nonuniform_vectors, uniform, write_dictionary, write_field
+from .foam_files import dimensions, nonuniform_vectors, write_dictionary, write_field
+from .periodic_column import ColumnPatches
 
 if TYPE_CHECKING:
     from .scene import Scene
 
-PATCHES = ("base", "top")
+PATCHES = ColumnPatches(bottom="base", upstream="upstream", downstream="downstream")
 
 
 @dataclass(frozen=True)
@@ -92,46 +94,17 @@ def reference_profile(scene: Scene, points: int = 401) -> ChuteProfile:
 
 def cell_centres_y(scene: Scene) -> np.ndarray:
     """y of every cell centre (one column)."""
-    n = scene.mesh.cells_across
-    return (np.arange(n) + 0.5) * scene.flow.height / n
+    return column.cell_centres_y(scene.flow.height, scene.mesh.cells_across, 1)
 
 
 def block_mesh_dict(scene: Scene) -> dict:
     """system/blockMeshDict: one column of square cells, periodic along x, empty in z."""
-    n, height = scene.mesh.cells_across, scene.flow.height
-    width = height / n * scene.mesh.cells_along
-    depth = height / n
-    vertices = [(0, 0, 0), (width, 0, 0), (width, height, 0), (0, height, 0)]
-    vertices += [(x, y, depth) for x, y, _ in vertices]
-    return {
-        "scale": 1,
-        "vertices": [f"({x!r} {y!r} {z!r})" for x, y, z in vertices],
-        "blocks": [f"hex (0 1 2 3 4 5 6 7) ({scene.mesh.cells_along} {n} 1) simpleGrading (1 1 1)"],
-        "edges": [],
-        "boundary": [
-            "base",
-            {"type": "wall", "faces": ["(0 1 5 4)"]},
-            "top",
-            {"type": "wall", "faces": ["(3 7 6 2)"]},
-            "upstream",
-            {"type": "cyclic", "neighbourPatch": "downstream", "faces": ["(0 4 7 3)"]},
-            "downstream",
-            {"type": "cyclic", "neighbourPatch": "upstream", "faces": ["(1 2 6 5)"]},
-            "frontAndBack",
-            {"type": "empty", "faces": ["(0 3 2 1)", "(4 5 6 7)"]},
-        ],
-        "mergePatchPairs": [],
-    }
+    return column.block_mesh_dict(scene.flow.height, scene.mesh.cells_across, scene.mesh.cells_along, PATCHES)
 
 
 def boundary(walls: dict) -> dict:
     """A boundaryField: base and top entries, cyclic along the slope, empty front and back."""
-    return {
-        **walls,
-        "upstream": {"type": "cyclic"},
-        "downstream": {"type": "cyclic"},
-        "frontAndBack": {"type": "empty"},
-    }
+    return column.boundary(PATCHES, walls)
 
 
 def initial_state(scene: Scene, profile: ChuteProfile) -> tuple[np.ndarray, np.ndarray]:
@@ -150,45 +123,15 @@ def write_geometry_and_fields(scene: Scene, case: Path) -> tuple[float, float, f
     write_dictionary(case / "system" / "blockMeshDict", block_mesh_dict(scene))
     alpha, u = initial_state(scene, reference_profile(scene))
     velocity = nonuniform_vectors([(value, 0.0, 0.0) for value in u])
-    walls = {"base": {"type": "noSlip"}, "top": {"type": "slip"}}
-    zero_gradient = {patch: {"type": "zeroGradient"} for patch in PATCHES}
-    calculated = {patch: {"type": "calculated", "value": uniform(0)} for patch in PATCHES}
+    walls = {PATCHES.bottom: {"type": "noSlip"}, PATCHES.top: {"type": "slip"}}
+    zero_gradient = boundary(column.on_walls(PATCHES, {"type": "zeroGradient"}))
     for phase in ("particles", "air"):
         write_field(case, f"U.{phase}", "vector", dimensions(length=1, time=-1), velocity, boundary(walls))
-        write_field(
-            case, f"T.{phase}", "scalar", dimensions(temperature=1), uniform(300), boundary(zero_gradient)
-        )
     for name, values in (("alpha.particles", alpha), ("alpha.air", 1.0 - alpha)):
         field = Field([float(v) for v in values], name="List<scalar>")
-        write_field(case, name, "scalar", dimensions(), field, boundary(zero_gradient))
-    pressure = dimensions(mass=1, length=-1, time=-2)
-    write_field(
-        case,
-        "p",
-        "scalar",
-        pressure,
-        uniform(1e5),
-        boundary({patch: {"type": "calculated", "value": uniform(1e5)} for patch in PATCHES}),
-    )
-    write_field(
-        case,
-        "p_rgh",
-        "scalar",
-        pressure,
-        uniform(1e5),
-        boundary({patch: {"type": "fixedFluxPressure", "value": uniform(1e5)} for patch in PATCHES}),
-    )
-    write_field(
-        case, "nut.particles", "scalar", dimensions(length=2, time=-1), uniform(0), boundary(calculated)
-    )
-    write_field(
-        case,
-        "alphat.particles",
-        "scalar",
-        dimensions(mass=1, length=-1, time=-1),
-        uniform(0),
-        boundary(calculated),
-    )
+        write_field(case, name, "scalar", dimensions(), field, zero_gradient)
+    column.write_temperatures(case, PATCHES)
+    column.write_pressure_and_model_fields(case, PATCHES)
     write_dictionary(case / "system" / "fvOptions", fv_options(scene))
     return scene.flow.normal_gravity()
 

@@ -16,14 +16,14 @@ from typing import TYPE_CHECKING
 
 import numpy as np
 
+from . import periodic_column as column
 from .foam_files import dimensions, uniform, write_dictionary, write_field
+from .periodic_column import GAS_PRESSURE, GAS_TEMPERATURE, ColumnPatches
 
 if TYPE_CHECKING:
     from .scene import Scene
 
 GAS_CONSTANT = 8314.46  # J/(kmol K)
-AIR_TEMPERATURE = 300.0  # K, of the generated case (T.air)
-AIR_PRESSURE = 1e5  # Pa
 
 
 @dataclass(frozen=True)
@@ -49,96 +49,39 @@ class SettlingColumn:
         return math.sqrt(self.g / self.height)
 
 
-WALLS = ("bottom", "top")
+PATCHES = ColumnPatches(upstream="left", downstream="right")
 
 
 def block_mesh_dict(scene: Scene) -> dict:
-    """system/blockMeshDict: cells_along × cells_across × 1 square cells, y up."""
-    height = scene.flow.height
-    ny, nx = scene.mesh.cells_across, scene.mesh.cells_along
-    width, depth = height * nx / ny, height / ny
-    corners = [(0, 0), (width, 0), (width, height), (0, height)]
-    vertices = [f"({x!r} {y!r} {z!r})" for z in (0, depth) for x, y in corners]
-    return {
-        "convertToMeters": 1,
-        "vertices": vertices,
-        "blocks": [f"hex (0 1 2 3 4 5 6 7) ({nx} {ny} 1) simpleGrading (1 1 1)"],
-        "edges": [],
-        "boundary": [
-            "bottom",
-            {"type": "wall", "faces": ["(0 1 5 4)"]},
-            "top",
-            {"type": "wall", "faces": ["(3 7 6 2)"]},
-            "left",
-            {"type": "cyclic", "neighbourPatch": "right", "faces": ["(0 4 7 3)"]},
-            "right",
-            {"type": "cyclic", "neighbourPatch": "left", "faces": ["(1 2 6 5)"]},
-            "frontAndBack",
-            {"type": "empty", "faces": ["(0 3 2 1)", "(4 5 6 7)"]},
-        ],
-        "mergePatchPairs": [],
-    }
+    """system/blockMeshDict: the closed column, periodic sideways."""
+    return column.block_mesh_dict(scene.flow.height, scene.mesh.cells_across, scene.mesh.cells_along, PATCHES)
 
 
 def cell_centres_y(scene: Scene) -> np.ndarray:
     """y of every cell centre in blockMesh's order (x fastest, then y)."""
-    ny, nx = scene.mesh.cells_across, scene.mesh.cells_along
-    return np.repeat((np.arange(ny) + 0.5) * scene.flow.height / ny, nx)
-
-
-def _boundary(walls: dict) -> dict:
-    """Wall entries, periodic sides, empty front and back."""
-    return {
-        **walls,
-        "left": {"type": "cyclic"},
-        "right": {"type": "cyclic"},
-        "frontAndBack": {"type": "empty"},
-    }
+    return column.cell_centres_y(scene.flow.height, scene.mesh.cells_across, scene.mesh.cells_along)
 
 
 def write_geometry_and_fields(scene: Scene, case: Path) -> tuple[float, float, float]:
     """blockMeshDict and the 0/ fields (at rest, uniform φ0); returns gravity (0, −g, 0)."""
     write_dictionary(case / "system" / "blockMeshDict", block_mesh_dict(scene))
     phi = scene.flow.phi0
-    at_rest = {wall: {"type": "fixedValue", "value": uniform((0, 0, 0))} for wall in WALLS}
-    zero_gradient = {wall: {"type": "zeroGradient"} for wall in WALLS}
-    calculated = {wall: {"type": "calculated", "value": uniform(0)} for wall in WALLS}
+    at_rest = column.boundary(
+        PATCHES, column.on_walls(PATCHES, {"type": "fixedValue", "value": uniform((0, 0, 0))})
+    )
+    zero_gradient = column.boundary(PATCHES, column.on_walls(PATCHES, {"type": "zeroGradient"}))
     for phase in ("particles", "air"):
-        write_field(
-            case,
-            f"U.{phase}",
-            "vector",
-            dimensions(length=1, time=-1),
-            uniform((0, 0, 0)),
-            _boundary(at_rest),
-        )
-        write_field(
-            case, f"T.{phase}", "scalar", dimensions(temperature=1), uniform(300), _boundary(zero_gradient)
-        )
-    write_field(case, "alpha.particles", "scalar", dimensions(), uniform(phi), _boundary(zero_gradient))
-    write_field(case, "alpha.air", "scalar", dimensions(), uniform(1 - phi), _boundary(zero_gradient))
-    pressure = dimensions(mass=1, length=-1, time=-2)
-    p_walls = {wall: {"type": "calculated", "value": uniform(AIR_PRESSURE)} for wall in WALLS}
-    write_field(case, "p", "scalar", pressure, uniform(AIR_PRESSURE), _boundary(p_walls))
-    flux = {wall: {"type": "fixedFluxPressure", "value": uniform(AIR_PRESSURE)} for wall in WALLS}
-    write_field(case, "p_rgh", "scalar", pressure, uniform(AIR_PRESSURE), _boundary(flux))
-    write_field(
-        case, "nut.particles", "scalar", dimensions(length=2, time=-1), uniform(0), _boundary(calculated)
-    )
-    write_field(
-        case,
-        "alphat.particles",
-        "scalar",
-        dimensions(mass=1, length=-1, time=-1),
-        uniform(0),
-        _boundary(calculated),
-    )
+        write_field(case, f"U.{phase}", "vector", dimensions(length=1, time=-1), uniform((0, 0, 0)), at_rest)
+    write_field(case, "alpha.particles", "scalar", dimensions(), uniform(phi), zero_gradient)
+    write_field(case, "alpha.air", "scalar", dimensions(), uniform(1 - phi), zero_gradient)
+    column.write_temperatures(case, PATCHES)
+    column.write_pressure_and_model_fields(case, PATCHES)
     return (0.0, -scene.flow.g, 0.0)
 
 
 def air_density(scene: Scene) -> float:
     """ρ_air of the case's perfect gas at 1e5 Pa and 300 K."""
-    return AIR_PRESSURE * scene.fluid.molecular_weight / (GAS_CONSTANT * AIR_TEMPERATURE)
+    return GAS_PRESSURE * scene.fluid.molecular_weight / (GAS_CONSTANT * GAS_TEMPERATURE)
 
 
 @dataclass(frozen=True)

@@ -18,8 +18,9 @@ from typing import TYPE_CHECKING
 
 import numpy as np
 
+from . import periodic_column as column
 from .foam_files import dimensions, nonuniform_vectors, uniform, write_dictionary, write_field
-from .homogeneous_shear import WALLS, block_mesh_dict, boundary, cell_centres_y
+from .homogeneous_shear import PATCHES, block_mesh_dict, boundary, cell_centres_y
 from .settling_column import integrate_down
 
 if TYPE_CHECKING:
@@ -59,35 +60,17 @@ def write_geometry_and_fields(scene: Scene, case: Path) -> tuple[float, float, f
     write_dictionary(case / "system" / "blockMeshDict", block_mesh_dict(scene))
     phi = static_bed(scene)
     walls = {
-        "bottom": {"type": "fixedValue", "value": uniform((0, 0, 0))},
-        "top": {"type": "fixedValue", "value": uniform((scene.flow.wall_velocity, 0, 0))},
+        PATCHES.bottom: {"type": "fixedValue", "value": uniform((0, 0, 0))},
+        PATCHES.top: {"type": "fixedValue", "value": uniform((scene.flow.wall_velocity, 0, 0))},
     }
-    zero_gradient = {wall: {"type": "zeroGradient"} for wall in WALLS}
-    calculated = {wall: {"type": "calculated", "value": uniform(0)} for wall in WALLS}
+    zero_gradient = boundary(column.on_walls(PATCHES, {"type": "zeroGradient"}))
     at_rest = nonuniform_vectors([(0.0, 0.0, 0.0)] * phi.size)
     for phase in ("particles", "air"):
         write_field(case, f"U.{phase}", "vector", dimensions(length=1, time=-1), at_rest, boundary(walls))
-        write_field(
-            case, f"T.{phase}", "scalar", dimensions(temperature=1), uniform(300), boundary(zero_gradient)
-        )
-    write_field(case, "alpha.particles", "scalar", dimensions(), _scalars(phi), boundary(zero_gradient))
-    write_field(case, "alpha.air", "scalar", dimensions(), _scalars(1 - phi), boundary(zero_gradient))
-    pressure = dimensions(mass=1, length=-1, time=-2)
-    p_walls = {wall: {"type": "calculated", "value": uniform(1e5)} for wall in WALLS}
-    write_field(case, "p", "scalar", pressure, uniform(1e5), boundary(p_walls))
-    flux = {wall: {"type": "fixedFluxPressure", "value": uniform(1e5)} for wall in WALLS}
-    write_field(case, "p_rgh", "scalar", pressure, uniform(1e5), boundary(flux))
-    write_field(
-        case, "nut.particles", "scalar", dimensions(length=2, time=-1), uniform(0), boundary(calculated)
-    )
-    write_field(
-        case,
-        "alphat.particles",
-        "scalar",
-        dimensions(mass=1, length=-1, time=-1),
-        uniform(0),
-        boundary(calculated),
-    )
+    write_field(case, "alpha.particles", "scalar", dimensions(), _scalars(phi), zero_gradient)
+    write_field(case, "alpha.air", "scalar", dimensions(), _scalars(1 - phi), zero_gradient)
+    column.write_temperatures(case, PATCHES)
+    column.write_pressure_and_model_fields(case, PATCHES)
     return (0.0, -scene.flow.g, 0.0)
 
 
