@@ -15,10 +15,8 @@
         states for an instruction profile: see docs/performance.md)
 \*---------------------------------------------------------------------------*/
 
-#include "compliantSpheres.H"
+#include "benchmarkCore.H"
 
-#include <algorithm>
-#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -35,24 +33,10 @@ struct Group
     double iterations;
 };
 
-double median(std::vector<double> values)
-{
-    std::sort(values.begin(), values.end());
-    return values[values.size()/2];
-}
-
 double statesPerSecond(const compliantSpheres::Model& model, const Group& group, double& checksum)
 {
-    const auto start = std::chrono::steady_clock::now();
-    double sum = 0;
-    for (std::size_t i = 0; i < group.phi.size(); ++i)
-    {
-        const compliantSpheres::Result r = model.evaluate(group.phi[i], group.shearRate[i], group.divU[i]);
-        sum += r.T + r.p + r.s + r.pPrime + r.nu;
-    }
-    const auto stop = std::chrono::steady_clock::now();
-    checksum += sum;
-    return static_cast<double>(group.phi.size())/std::chrono::duration<double>(stop - start).count();
+    return static_cast<double>(group.phi.size())
+       /benchmarkCore::evaluationSeconds(model, group.phi, group.shearRate, group.divU, checksum);
 }
 
 } // End anonymous namespace
@@ -63,13 +47,7 @@ int main(int argc, char* argv[])
     using namespace compliantSpheres;
 
     // The material and the states of core_throughput.C
-    Material material;
-    material.sigma = 1e-3;
-    material.rhoP = 2500;
-    material.e = 0.7;
-    material.mu = 0.5;
-    material.kn = 1e4;
-    const Model model(material, Effects::all());
+    const Model model(benchmarkCore::material(), Effects::all());
 
     const long requested = argc > 1 ? std::atol(argv[1]) : 1000000;
     if (requested < 1)
@@ -111,7 +89,7 @@ int main(int argc, char* argv[])
         std::printf
         (
             "%-16s %7.1f%% %12.2f %14.3g\n",
-            group.name, 100*count/n, count > 0 ? group.iterations/count : 0.0, rates.empty() ? 0.0 : median(rates)
+            group.name, 100*count/n, count > 0 ? group.iterations/count : 0.0, rates.empty() ? 0.0 : benchmarkCore::median(rates)
         );
     }
     std::printf("(checksum %.6g)\n", checksum);

@@ -8,10 +8,8 @@
         figure is the median of 5 repeats.  Build and run: core_throughput.sh
 \*---------------------------------------------------------------------------*/
 
-#include "compliantSpheres.H"
+#include "benchmarkCore.H"
 
-#include <algorithm>
-#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <random>
@@ -29,23 +27,8 @@ double statesPerSecond
     double& checksum
 )
 {
-    const std::size_t n = phi.size();
-    const auto start = std::chrono::steady_clock::now();
-    double sum = 0;
-    for (std::size_t i = 0; i < n; ++i)
-    {
-        const compliantSpheres::Result r = model.evaluate(phi[i], shearRate[i], divU[i]);
-        sum += r.T + r.p + r.s + r.pPrime + r.nu;   // keep every output alive
-    }
-    const auto stop = std::chrono::steady_clock::now();
-    checksum += sum;
-    return static_cast<double>(n)/std::chrono::duration<double>(stop - start).count();
-}
-
-double median(std::vector<double> values)
-{
-    std::sort(values.begin(), values.end());
-    return values[values.size()/2];
+    return static_cast<double>(phi.size())
+       /benchmarkCore::evaluationSeconds(model, phi, shearRate, divU, checksum);
 }
 
 } // End anonymous namespace
@@ -55,13 +38,7 @@ int main()
 {
     using namespace compliantSpheres;
 
-    Material material;
-    material.sigma = 1e-3;
-    material.rhoP = 2500;
-    material.e = 0.7;
-    material.mu = 0.5;
-    material.kn = 1e4;
-    const Model model(material, Effects::all());
+    const Model model(benchmarkCore::material(), Effects::all());
 
     const std::size_t n = 1000000;
     std::mt19937_64 random(12345);
@@ -84,8 +61,8 @@ int main()
         compressible.push_back(statesPerSecond(model, phi, shearRate, divU, checksum));
     }
     std::printf("compliantSpheres C++ core, %zu states, median of 5 repeats, 1 core\n", n);
-    std::printf("simple shear (div(u) = 0):  %.3g states/s\n", median(simpleShear));
-    std::printf("div(u) != 0 (T solve):      %.3g states/s\n", median(compressible));
+    std::printf("simple shear (div(u) = 0):  %.3g states/s\n", benchmarkCore::median(simpleShear));
+    std::printf("div(u) != 0 (T solve):      %.3g states/s\n", benchmarkCore::median(compressible));
     std::printf("(checksum %.6g)\n", checksum);
     return 0;
 }

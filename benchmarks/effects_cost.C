@@ -12,10 +12,8 @@
         Build and run: benchmarks/effects_cost.sh
 \*---------------------------------------------------------------------------*/
 
-#include "compliantSpheres.H"
+#include "benchmarkCore.H"
 
-#include <algorithm>
-#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <random>
@@ -39,34 +37,6 @@ const char* const spellings[] =
     "none"
 };
 
-double seconds
-(
-    const compliantSpheres::Model& model,
-    const std::vector<double>& phi,
-    const std::vector<double>& shearRate,
-    const std::vector<double>& divU,
-    double& checksum
-)
-{
-    const auto start = std::chrono::steady_clock::now();
-    double sum = 0;
-    for (std::size_t i = 0; i < phi.size(); ++i)
-    {
-        const compliantSpheres::Result r =
-            model.evaluate(phi[i], shearRate[i], divU[i]);
-        sum += r.T + r.p + r.s + r.pPrime + r.nu;   // keep every output alive
-    }
-    const auto stop = std::chrono::steady_clock::now();
-    checksum += sum;
-    return std::chrono::duration<double>(stop - start).count();
-}
-
-double median(std::vector<double> values)
-{
-    std::sort(values.begin(), values.end());
-    return values[values.size()/2];
-}
-
 } // End anonymous namespace
 
 
@@ -74,12 +44,7 @@ int main()
 {
     using namespace compliantSpheres;
 
-    Material material;
-    material.sigma = 1e-3;
-    material.rhoP = 2500;
-    material.e = 0.7;
-    material.mu = 0.5;
-    material.kn = 1e4;
+    const Material material = benchmarkCore::material();
     Limiters limiters;
     limiters.limitRigid = true;
     limiters.nuMax = 1e3;
@@ -114,10 +79,10 @@ int main()
     {
         for (std::size_t k = 0; k < m; ++k)
         {
-            shear[k].push_back(seconds(models[k], phi, shearRate, zero, checksum));
+            shear[k].push_back(benchmarkCore::evaluationSeconds(models[k], phi, shearRate, zero, checksum));
             compressible[k].push_back
             (
-                seconds(models[k], phi, shearRate, divU, checksum)
+                benchmarkCore::evaluationSeconds(models[k], phi, shearRate, divU, checksum)
             );
         }
     }
@@ -132,12 +97,12 @@ int main()
         "%-54s %14s %7s %14s %7s\n", "effects", "shear [st/s]", "x all",
         "div u [st/s]", "x all"
     );
-    const double shearAll = median(shear[0]);
-    const double compressibleAll = median(compressible[0]);
+    const double shearAll = benchmarkCore::median(shear[0]);
+    const double compressibleAll = benchmarkCore::median(compressible[0]);
     for (std::size_t k = 0; k < m; ++k)
     {
-        const double s = median(shear[k]);
-        const double c = median(compressible[k]);
+        const double s = benchmarkCore::median(shear[k]);
+        const double c = benchmarkCore::median(compressible[k]);
         std::printf
         (
             "%-54s %14.3g %7.2f %14.3g %7.2f\n", spellings[k],
