@@ -3,12 +3,11 @@
         Where the C++ core's time goes when div(u) != 0: the states of
         core_throughput.C (same material, seed and ranges) split by the
         branch of the T solve (docs/model-notes.md "The T solve"):
-          - no Newton step (quadratic branch, L = sigma, or jammed),
-          - cubic with d >= 0 (expansion or none: started at the pure
-            cubic's root, near the root),
-          - cubic with d < 0 (compression: started at F sigma u', the top
-            of the bracket, far above the root when compression work is
-            large),
+          - quadratic (L = sigma: no cubic to solve),
+          - cubic with d >= 0 (expansion: the closed-form root, no Newton
+            step),
+          - cubic with d < 0 (compression: bracketed Newton from an upper
+            bound of the root),
         with each group's share of the states, its mean Newton iterations
         and its own states/second (median of 5 repeats).
         Build and run: core_solve_profile.sh [states]  (default 1e6; fewer
@@ -61,14 +60,20 @@ int main(int argc, char* argv[])
     std::uniform_real_distribution<double> logShearRate(-1, 2);
     std::uniform_real_distribution<double> divergence(-10, 10);
 
-    Group groups[3] = {{"no Newton step", {}, {}, {}, 0}, {"cubic, d >= 0", {}, {}, {}, 0}, {"cubic, d < 0", {}, {}, {}, 0}};
+    Group groups[3] =
+    {
+        {"quadratic", {}, {}, {}, 0}, {"cubic, d >= 0", {}, {}, {}, 0}, {"cubic, d < 0", {}, {}, {}, 0}
+    };
     for (std::size_t i = 0; i < n; ++i)
     {
         const double phi = volumeFraction(random);
         const double shearRate = std::pow(10.0, logShearRate(random));
         const double divU = divergence(random);
-        const int iterations = model.evaluate(phi, shearRate, divU).iterations;
-        Group& group = groups[iterations == 0 ? 0 : divU >= 0 ? 1 : 2];
+        const Result result = model.evaluate(phi, shearRate, divU);
+        const int iterations = result.iterations;
+        // The cubic branch is where clusters are larger than a sphere (L > sigma)
+        const bool cubic = result.L > model.material().sigma;
+        Group& group = groups[!cubic ? 0 : divU >= 0 ? 1 : 2];
         group.phi.push_back(phi);
         group.shearRate.push_back(shearRate);
         group.divU.push_back(divU);

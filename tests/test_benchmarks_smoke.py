@@ -66,15 +66,15 @@ def test_profile_error_is_relative_and_bed_profiles_need_whole_bins() -> None:
 
 def test_core_solve_profile_builds_and_splits_every_state(project_root: Path) -> None:
     """The T-solve profile compiles (-Werror), its branch shares add up to 100 % and only the
-    quadratic branch takes no Newton step."""
+    compressive cubic takes Newton steps."""
     output = subprocess.run(
         [str(project_root / "benchmarks" / "core_solve_profile.sh"), "2000"],
         capture_output=True,
         text=True,
         check=True,
     ).stdout
-    rows = re.findall(r"^(no Newton step|cubic, d >= 0|cubic, d < 0)\s+([0-9.]+)%\s+([0-9.]+)", output, re.M)
-    assert [name for name, _, _ in rows] == ["no Newton step", "cubic, d >= 0", "cubic, d < 0"]
+    rows = re.findall(r"^(quadratic|cubic, d >= 0|cubic, d < 0)\s+([0-9.]+)%\s+([0-9.]+)", output, re.M)
+    assert [name for name, _, _ in rows] == ["quadratic", "cubic, d >= 0", "cubic, d < 0"]
     assert sum(float(share) for _, share, _ in rows) == pytest.approx(100, abs=0.2)
     iterations = [float(mean) for _, _, mean in rows]
-    assert iterations[0] == 0 and min(iterations[1:]) >= 1
+    assert iterations[0] == 0 and iterations[1] == 0 and iterations[2] >= 1

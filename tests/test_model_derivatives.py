@@ -71,7 +71,7 @@ def test_simple_shear_closed_form_equals_general_path() -> None:
     model = dimensionless_model(1e5, 0.7, 0.5)
     phi = np.linspace(0.0, 0.66, 67)
     closed = model.evaluate(phi, 2.0, 0.0)
-    tiny = model.evaluate(phi, 2.0, 1e-16)
+    tiny = model.evaluate(phi, 2.0, -1e-16)  # compression: the bracketed Newton path
     np.testing.assert_allclose(closed.T, tiny.T, rtol=1e-12)
     bracket = correlation_bracket(phi, model.epsilon, True, model.limiters.rcp_gap)
     np.testing.assert_allclose(closed.L / model.material.sigma, bracket, rtol=1e-14)  # L/σ = B
@@ -94,7 +94,8 @@ def test_solver_iteration_cap_is_honoured() -> None:
     from compliant_spheres.model import SolveControls
 
     model = dimensionless_model(1e5, 0.7, 0.5)
-    shear, div, factor, bracket = np.array([1.0]), np.array([0.5]), np.array([5.0]), np.array([30.0])
+    # compression (∇·u < 0) takes the Newton path; expansion has a closed form (no iterations)
+    shear, div, factor, bracket = np.array([1.0]), np.array([-0.5]), np.array([5.0]), np.array([30.0])
     capped = solve_fluctuation_velocity(
         model.balance, shear, div, factor, bracket, True, SolveControls(1e-14, 1)
     )

@@ -16,9 +16,10 @@
           2. if F sigma u' > x_q (strictly; never without correlation), the
              cubic g(x) = b x^3/(F sigma u') + d x - c = 0 on the bracket
              (x_q, F sigma u'): g is convex and g(x_q) < 0 < g(F sigma u'), so
-             Newton from above decreases monotonically to the root (start:
-             F sigma u', or the pure cubic's root (c F sigma u'/b)^(1/3)
-             when div(u) >= 0, which is nearer and still above the root);
+             Newton converges to it from a start near the root (the cubic's
+             closed-form root when div(u) >= 0, polished by one step; an
+             upper bound of the root when div(u) < 0, from which Newton
+             decreases monotonically);
              a step leaving the bracket is replaced by bisection; stop when
              |dx| <= tolerance x or after maxIterations;
           3. simple shear (div(u) = 0) in closed form, T = A B (sigma u')^2;
@@ -81,18 +82,34 @@ inline double cubicRoot
     double low = lower;
     double high = upper;
     double x = upper;
-    // Without compression work (d >= 0) the root of the pure cubic,
-    // (c upper/b)^(1/3), bounds the root from above (g there is d x >= 0): a
-    // start close to the root, so Newton needs a few steps instead of
-    // log(B)/log(3/2) (docs/model-notes.md "The T solve" 2.).
+    // The start (docs/model-notes.md "The T solve" 2.): with b x^3/upper =
+    // k x^3, the cubic is x^3 + P x - Q = 0, P = d/k, Q = c/k.
+    //  - d >= 0 (P >= 0): its one real root in closed form (Cardano), free of
+    //    cancellation: x = Q/(w^2 + P/3 + (P/(3w))^2),
+    //    w = (Q/2 + sqrt(Q^2/4 + P^3/27))^(1/3), accurate to a few ulp, so
+    //    no Newton step follows.
+    //  - d < 0: k x^3 = c + |d| x <= 2 max(c, |d| x) bounds the root by
+    //    max((2Q)^(1/3), (2|P|)^(1/2)) from above: Newton from there
+    //    decreases monotonically to it, in fewer steps than from upper.
+    const double cubicP = compression/curvature;
+    const double cubicQ = production/curvature;
+    double start = upper;
     if (compression >= 0)
     {
-        const double pureCubic = std::cbrt(production*upper/dissipation);
-        if (pureCubic < x)
-        {
-            x = pureCubic;
-            high = pureCubic;
-        }
+        const double w =
+            std::cbrt(0.5*cubicQ + std::sqrt(0.25*cubicQ*cubicQ + cubicP*cubicP*cubicP/27));
+        const double v = cubicP/(3*w);
+        iterations = 0;
+        // Accurate to a few ulp (every term positive): no iteration needed
+        return std::fmin(std::fmax(cubicQ/(w*w + cubicP/3 + v*v), lower), upper);
+    }
+    else
+    {
+        start = std::fmax(std::cbrt(2*cubicQ), std::sqrt(-2*cubicP));
+    }
+    if (start > low && start < x)
+    {
+        x = start;
     }
     iterations = 0;
     for (int iteration = 1; iteration <= controls.maxIterations; ++iteration)

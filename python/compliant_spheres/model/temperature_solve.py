@@ -55,19 +55,28 @@ def cubic_root(
 ) -> FluctuationSolution:
     """Root of g(x) = b x³/upper + aσ(∇·u) x − c in (lower, upper], upper = Fσu'.
 
-    g is convex with g(lower) < 0 < g(upper), so Newton from above decreases
-    monotonically to the root. The start is `upper`, or the pure cubic's root
-    (c·upper/b)^⅓ when ∇·u ≥ 0 (nearer, and still above the root since g there is
-    aσ(∇·u)x ≥ 0). The bracket (low, high) is kept; a step leaving it is bisected.
+    With k = b/upper the cubic is x³ + P x − Q = 0, P = aσ(∇·u)/k, Q = c/k.
+    ∇·u ≥ 0: its one real root in closed form (Cardano, every term positive, so accurate
+    to a few ulp): x = Q/(w² + P/3 + (P/(3w))²), w = (Q/2 + (Q²/4 + P³/27)^½)^⅓.
+    ∇·u < 0: bracketed Newton from max((2Q)^⅓, (2|P|)^½), an upper bound of the root
+    (k x³ = c + |P|k x ≤ 2 max(…)), so g is convex and positive there and Newton decreases
+    monotonically to the root; the bracket (low, high) is kept, a step leaving it bisected.
     """
     production = coeff.production * coeff.sigma**2 * shear_rate**2
     linear = coeff.pressure * coeff.sigma * div_u
     curvature = coeff.dissipation / upper
-    pure_cubic = np.cbrt(production * upper / coeff.dissipation)
-    x = np.where(linear >= 0.0, np.minimum(upper, pure_cubic), upper).astype(float)
-    low, high = lower.astype(float).copy(), x.copy()
+    cubic_p, cubic_q = linear / curvature, production / curvature
+    expanding = linear >= 0.0
+    with np.errstate(invalid="ignore", divide="ignore"):
+        w = np.cbrt(0.5 * cubic_q + np.sqrt(0.25 * cubic_q**2 + cubic_p**3 / 27.0))
+        closed = cubic_q / (w**2 + cubic_p / 3.0 + (cubic_p / (3.0 * w)) ** 2)
+        bound = np.maximum(np.cbrt(2.0 * cubic_q), np.sqrt(-2.0 * cubic_p))
+    closed = np.minimum(np.maximum(closed, lower), upper)
+    start = np.where((bound > lower) & (bound < upper), bound, upper)
+    x = np.where(expanding, closed, start).astype(float)
+    low, high = lower.astype(float).copy(), upper.astype(float).copy()
     iterations = np.zeros(x.shape, dtype=np.int64)
-    active = np.arange(x.size)
+    active = np.nonzero(~expanding)[0]
     for _ in range(controls.max_iterations):
         if active.size == 0:
             break
