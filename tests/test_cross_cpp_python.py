@@ -130,6 +130,25 @@ def read_rows(path: Path) -> list[dict[str, str]]:
         return list(csv.DictReader(handle))
 
 
+def evaluate_with_both_tools(
+    project_root: Path, cpp_utility: Path, states: Path, out_dir: Path
+) -> tuple[list[dict[str, str]], list[dict[str, str]]]:
+    """The rows of compliantSpheresEvaluate and of `compliant-spheres evaluate` for one input table."""
+    cpp_out, python_out = out_dir / "cpp.csv", out_dir / "python.csv"
+    cpp = subprocess.run(
+        [str(cpp_utility), "-input", str(states), "-output", str(cpp_out)], capture_output=True, text=True
+    )
+    assert cpp.returncode == 0, cpp.stderr
+    python = subprocess.run(
+        [python_cli(project_root), "evaluate", "--input", str(states), "--output", str(python_out)],
+        capture_output=True,
+        text=True,
+        timeout=600,
+    )
+    assert python.returncode == 0, python.stderr
+    return read_rows(cpp_out), read_rows(python_out)
+
+
 def test_cpp_and_python_agree_on_random_states(project_root: Path, cpp_utility: Path, tmp_path: Path) -> None:
     """Every output within 1e-10 relative, the regimes equal, for 10,752 random states."""
     rows = random_states()
@@ -142,20 +161,7 @@ def test_cpp_and_python_agree_on_random_states(project_root: Path, cpp_utility: 
         writer.writerow(COLUMNS)
         writer.writerows(rows)
 
-    cpp_out, python_out = tmp_path / "cpp.csv", tmp_path / "python.csv"
-    cpp = subprocess.run(
-        [str(cpp_utility), "-input", str(states), "-output", str(cpp_out)], capture_output=True, text=True
-    )
-    assert cpp.returncode == 0, cpp.stderr
-    python = subprocess.run(
-        [python_cli(project_root), "evaluate", "--input", str(states), "--output", str(python_out)],
-        capture_output=True,
-        text=True,
-        timeout=600,
-    )
-    assert python.returncode == 0, python.stderr
-
-    cpp_rows, python_rows = read_rows(cpp_out), read_rows(python_out)
+    cpp_rows, python_rows = evaluate_with_both_tools(project_root, cpp_utility, states, tmp_path)
     assert len(cpp_rows) == len(python_rows) == len(rows)
     regimes = {"collisional": 0, "jammed": 0, "inadmissible": 0}
     failures = []

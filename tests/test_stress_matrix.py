@@ -13,7 +13,6 @@ states derived from the C++ outputs equal the Python reference's counts.
 from __future__ import annotations
 
 import csv
-import subprocess
 from pathlib import Path
 
 import numpy as np
@@ -23,8 +22,7 @@ from test_cross_cpp_python import (  # the cross test's helpers: the g++ build a
     COMPARED,
     TOLERANCE,
     cpp_utility,  # noqa: F401  (a fixture)
-    python_cli,
-    read_rows,
+    evaluate_with_both_tools,
     relative_difference,
 )
 
@@ -113,20 +111,9 @@ def _python_limiters(rows: list[dict[str, str]]) -> tuple[int, int]:
 def test_cpp_equals_python_on_the_matrix(project_root: Path, cpp_utility: Path, tmp_path: Path) -> None:  # noqa: F811
     """Every 250th matrix state through both CSV tools: outputs to 1e-10, regimes and limiters equal."""
     rows = matrix.csv_rows(CROSS_STRIDE)
-    states, cpp_out, python_out = tmp_path / "states.csv", tmp_path / "cpp.csv", tmp_path / "python.csv"
+    states = tmp_path / "states.csv"
     _write_states(states, rows)
-    cpp = subprocess.run(
-        [str(cpp_utility), "-input", str(states), "-output", str(cpp_out)], capture_output=True, text=True
-    )
-    assert cpp.returncode == 0, cpp.stderr
-    python = subprocess.run(
-        [python_cli(project_root), "evaluate", "--input", str(states), "--output", str(python_out)],
-        capture_output=True,
-        text=True,
-        timeout=600,
-    )
-    assert python.returncode == 0, python.stderr
-    cpp_rows, python_rows = read_rows(cpp_out), read_rows(python_out)
+    cpp_rows, python_rows = evaluate_with_both_tools(project_root, cpp_utility, states, tmp_path)
     assert len(cpp_rows) == len(python_rows) == len(rows) > 1e5
     print(f"\nstress matrix, C++ = Python: {len(rows)} states")
 

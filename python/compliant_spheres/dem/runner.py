@@ -17,7 +17,7 @@ from pathlib import Path
 
 from tqdm import tqdm
 
-from ..harness.run import RunError, tail
+from ..harness.run import RunError, tail, terminate
 
 LAMMPS = "lmp"
 
@@ -66,17 +66,6 @@ def _step(line: str) -> int | None:
     return int(fields[0])
 
 
-def _stop(process: subprocess.Popen) -> None:
-    """Stop the child politely, then firmly."""
-    if process.poll() is None:
-        process.send_signal(signal.SIGTERM)
-        try:
-            process.wait(timeout=10)
-        except subprocess.TimeoutExpired:
-            process.kill()
-            process.wait()
-
-
 def run_lammps(
     folder: Path,
     input_name: str,
@@ -103,7 +92,7 @@ def run_lammps(
                 done = step - steps[0]
         process.wait()
     except BaseException:
-        _stop(process)
+        terminate(process)
         raise
     if process.returncode != 0:
         log = folder / log_name

@@ -33,7 +33,7 @@ def terminate_all() -> None:
     with _LIVE_LOCK:
         live = list(_LIVE)
     for process in live:
-        _terminate(process)
+        terminate(process)
 
 
 class RunError(RuntimeError):
@@ -57,7 +57,7 @@ def tail(path: Path, lines: int = 25) -> str:
         return "(no log)"
 
 
-def _terminate(process: subprocess.Popen) -> None:
+def terminate(process: subprocess.Popen) -> None:
     """Stop a child (and its MPI ranks) politely, then firmly."""
     if process.poll() is None:
         process.send_signal(signal.SIGTERM)
@@ -104,7 +104,7 @@ def run_step(
                     bar.update(float(match.group(1)) - bar.n)
             process.wait()
         except BaseException:
-            _terminate(process)
+            terminate(process)
             raise
         finally:
             bar.close()
