@@ -30,31 +30,10 @@ _openfoamAptUpdate()
     fi
 }
 
-# Install Debian packages (needs root).
-_openfoamAptInstall()
-{
-    if [ "$(id -u)" != 0 ]
-    then
-        _openfoamSay "missing Debian packages: $*; install them as root:" \
-            "apt-get install $*"
-        return 1
-    fi
-    _openfoamAptUpdate || return 1
-    _openfoamSay "apt-get install $*"
-    DEBIAN_FRONTEND=noninteractive apt-get install -y -qq \
-        --no-install-recommends "$@" >/dev/null || return 1
-}
-
-# Debian's OpenFOAM and the tools the build uses.
+# Debian's OpenFOAM and every other package of etc/system-packages.
 openfoamInstallPackages()
 {
-    local missing=()
-    [ -x /usr/bin/twoPhaseEulerFoam ] && [ -f /usr/lib/libOpenFOAM.so ] \
-        || missing+=(openfoam)
-    command -v g++   >/dev/null 2>&1 || missing+=(g++)
-    command -v make  >/dev/null 2>&1 || missing+=(make)
-    command -v bzip2 >/dev/null 2>&1 || missing+=(bzip2)
-    [ "${#missing[@]}" -eq 0 ] || _openfoamAptInstall "${missing[@]}"
+    . "$COMPLIANT_SPHERES_DIR/etc/system-packages.sh" && systemPackagesInstall
 }
 
 # The version of Debian's `openfoam` source package that the installed

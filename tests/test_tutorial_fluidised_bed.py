@@ -17,7 +17,7 @@ from PyFoam.RunDictionary.ParsedParameterFile import ParsedParameterFile
 
 from compliant_spheres.harness import fluidised_bed_tutorial as tutorial
 from compliant_spheres.harness.bed_history import bed_history
-from compliant_spheres.harness.fluidised_bed import EXAMPLE, prepare_fluidised_bed
+from compliant_spheres.harness.fluidised_bed import example_path, prepare_fluidised_bed
 
 
 def coefficients(case: Path) -> dict:
@@ -110,4 +110,4 @@ def test_shortened_tutorial_runs_both_models_and_passes_its_checks(
     assert ours.times[-1] == pytest.approx(0.3) and len(ours.times) == 7
     log = (copy / "compliantSpheres" / "log.twoPhaseEulerFoam").read_text()
     assert "effects pairDistribution+friction+correlation" in log
-    assert EXAMPLE.is_dir()
+    assert example_path().is_dir()

@@ -2,7 +2,7 @@
 
 The example (glass beads, σ = 300 µm, ρp = 2500 kg/m³, in air blown in at 0.25 m/s through a
 0.15 m × 1 m column, half filled at α = 0.55) ships with `phasePressure` selected, its fields
-partly gzipped, an `alpha.particles.orig` + `setFieldsDict` and no Allrun. `prepare_fluidised_bed`
+partly gzipped in Debian's binary package, an `alpha.particles.orig` + `setFieldsDict` and no Allrun. `prepare_fluidised_bed`
 copies it into a folder and selects either
 
 - `kineticTheory` — Debian's stock kinetic theory with `equilibrium on` (its own coefficients), or
@@ -30,9 +30,12 @@ from PyFoam.Basics.DataStructures import Field
 from PyFoam.RunDictionary.ParsedParameterFile import ParsedParameterFile
 
 from ..model import Effects
+from .environment import foam_environment
 from .run import RunRecord, run_case
 
-EXAMPLE = Path("/usr/share/doc/openfoam-examples/examples/multiphase/twoPhaseEulerFoam/laminar/fluidisedBed")
+# Debian's example, as its source package has it (./Allwmake extracts it into .openfoam/; see
+# etc/openfoam-source-dirs): the same files as package openfoam-examples, which is not needed.
+EXAMPLE_IN_TREE = "tutorials/multiphase/twoPhaseEulerFoam/laminar/fluidisedBed"
 PARTICLE_MODELS = ("kineticTheory", "compliantSpheres")
 
 # The beads of the example: d from constant/phaseProperties, ρp from thermophysicalProperties,
@@ -51,6 +54,11 @@ KINETIC_DIV_SCHEME = (
 )
 
 
+def example_path() -> Path:
+    """Debian's fluidisedBed example in the OpenFOAM source tree that ./Allwmake fetches."""
+    return Path(foam_environment()["WM_PROJECT_DIR"]) / EXAMPLE_IN_TREE
+
+
 def _edit(path: Path, change) -> None:
     """Read one dictionary with PyFoam, apply change(content), write it back."""
     dictionary = ParsedParameterFile(str(path))
@@ -62,7 +70,8 @@ def _copy_example(source: Path, case: Path) -> None:
     """Copy the example without its gzipped α (setFields' result on the stock 30 × 200 mesh)."""
     if not (source / "system" / "controlDict").is_file():
         raise FileNotFoundError(
-            f"{source} is not the fluidisedBed example (apt-get install openfoam-examples)"
+            f"{source} is not the fluidisedBed example (./Allwmake extracts it from Debian's source "
+            "package into .openfoam/)"
         )
     shutil.copytree(source, case, dirs_exist_ok=True)
     (case / "0" / "alpha.particles.gz").unlink(missing_ok=True)
@@ -207,7 +216,7 @@ def prepare_fluidised_bed(
     write_interval: float | None = None,
     cells: tuple[int, int] | None = None,
     coefficients: Mapping[str, Any] | None = None,
-    source: Path = EXAMPLE,
+    source: Path | None = None,
 ) -> Path:
     """Copy Debian's fluidisedBed into `case` with `particle_model` selected; return the case folder.
 
@@ -222,7 +231,7 @@ def prepare_fluidised_bed(
     effects = Effects.parse(effects)
     _check_overrides(end_time, delta_t, write_interval, cells)
     case = Path(case)
-    _copy_example(Path(source), case)
+    _copy_example(Path(source) if source is not None else example_path(), case)
     _unzip_all(case)
     if particle_model == "kineticTheory":
         _select_kinetic_theory(case)

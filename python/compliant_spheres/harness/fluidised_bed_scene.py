@@ -65,9 +65,9 @@ def _set_inlet_velocity(case: Path, velocity: float) -> None:
 def write_geometry_and_fields(scene: Scene, case: Path) -> tuple[float, float, float]:
     """0/ and system/blockMeshDict from Debian's example, sized by [mesh]; return the gravity vector."""
     case = Path(case)
-    source = fluidised_bed.EXAMPLE
+    source = fluidised_bed.example_path()
     if not (source / "0").is_dir():
-        raise FileNotFoundError(f"{source} is missing (apt-get install openfoam-examples)")
+        raise FileNotFoundError(f"{source} is missing: ./Allwmake extracts it from Debian's source package")
     shutil.copytree(source / "0", case / "0", dirs_exist_ok=True)
     (case / "0" / "alpha.particles.gz").unlink(missing_ok=True)
     (case / "0" / "Theta.particles").unlink(missing_ok=True)  # our T is local: not read
