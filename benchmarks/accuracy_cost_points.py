@@ -90,7 +90,7 @@ def homogeneous_runner(scene: Scene, base: Scene) -> Callable[[Path], Run]:
     """Run a homogeneous-shear scene with the harness; its error is exact."""
 
     def run(folder: Path) -> Run:
-        prepare_case(scene, folder)
+        prepare_case(scene, folder, overwrite=True)  # the benchmark's own folder, run after run
         record = run_case(folder, scene.numerics.end_time, scene.parallel.ranks)
         wall = sum(record.seconds.values())
         skip = min(5, max(0, round(scene.numerics.end_time / scene.numerics.delta_t) - 2))

@@ -325,7 +325,7 @@ def test_run_does_not_delete_results_unasked(tmp_path: Path, foam_env: dict[str,
     before = _times(case)
     again = _run(scene, case)
     _, stderr = again.communicate(timeout=60)
-    assert again.returncode == 2 and f"{case} holds the results of an earlier run" in stderr, stderr
+    assert again.returncode == 2 and f"{case}: holds a case written earlier with results" in stderr, stderr
     assert "--resume" in stderr and "--overwrite" in stderr
     assert _times(case) == before
     overwritten = _run(scene, case, "--overwrite")

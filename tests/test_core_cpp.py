@@ -198,7 +198,7 @@ def test_utility_bad_row(utility: Path, tmp_path: Path, bad_row: list[str], mess
     states = write_csv(tmp_path / "states.csv", INPUT_HEADER, [*good, bad_row])
     output = tmp_path / "results.csv"
     result = run(utility, "-input", states, "-output", output)
-    assert result.returncode == 1
+    assert result.returncode == 2
     assert "row 3" in result.stderr and message in result.stderr, result.stderr
     assert not output.exists()
     assert list(tmp_path.iterdir()) == [states]  # no temporary file left behind either
@@ -212,7 +212,7 @@ def test_utility_keeps_existing_output_on_failure(utility: Path, tmp_path: Path)
         tmp_path / "states.csv", INPUT_HEADER, [["0.5", "1", "1e5", "-1", "1", "0.7", "0.5", "", "", ""]]
     )
     result = run(utility, "-input", states, "-output", output)
-    assert result.returncode == 1 and "row 1" in result.stderr and "rhoP = -1" in result.stderr
+    assert result.returncode == 2 and "row 1" in result.stderr and "rhoP = -1" in result.stderr
     assert output.read_text() == "previous results\n"
 
 
@@ -220,12 +220,12 @@ def test_utility_rejects_bad_header_and_arguments(utility: Path, tmp_path: Path)
     """Unknown or missing columns and a missing argument are named; exit 1."""
     unknown = write_csv(tmp_path / "unknown.csv", ["phi", "sheer_rate"], [["0.5", "1"]])
     result = run(utility, "-input", unknown, "-output", tmp_path / "out.csv")
-    assert result.returncode == 1 and "unknown column(s) 'sheer_rate'" in result.stderr
+    assert result.returncode == 2 and "unknown column(s) 'sheer_rate'" in result.stderr
     missing = write_csv(tmp_path / "missing.csv", ["phi", "shear_rate"], [["0.5", "1"]])
     result = run(utility, "-input", missing, "-output", tmp_path / "out.csv")
-    assert result.returncode == 1 and "missing column(s) rho_p, sigma, e, mu" in result.stderr
+    assert result.returncode == 2 and "missing column(s) rho_p, sigma, e, mu" in result.stderr
     result = run(utility, "-input", missing)
-    assert result.returncode == 1 and "-input and -output are both required" in result.stderr
+    assert result.returncode == 2 and "-input and -output are both required" in result.stderr
     assert not (tmp_path / "out.csv").exists()
 
 

@@ -17,8 +17,6 @@ import shutil
 import subprocess
 from pathlib import Path
 
-import pytest
-
 ROOT = Path(__file__).resolve().parents[1]
 DECLARED = ROOT / "etc" / "system-packages"
 WORD = re.compile(r"^[A-Za-z][A-Za-z0-9_.+-]*$")
@@ -38,7 +36,9 @@ KNOWN = {
 }
 SHELL_FILES = ["Allwmake", "Allwclean", "Allrun", "Alltest", "Allclean", ".ci/run", "etc/bashrc"]
 # Words that start a shell command: line starts and what follows | ; && || $( ` then do else.
-COMMAND_START = re.compile(r"(?:^|[|;&`(]|\$\(|\bthen\b|\bdo\b|\belse\b|\bexec\b|\btime\b)\s*([A-Za-z][\w.+-]*)")
+COMMAND_START = re.compile(
+    r"(?:^|[|;&`(]|\$\(|\bthen\b|\bdo\b|\belse\b|\bexec\b|\btime\b)\s*([A-Za-z][\w.+-]*)"
+)
 
 
 def declared_packages() -> list[str]:
@@ -151,15 +151,30 @@ def provided_packages() -> frozenset[str]:
     """The declared packages, all they depend on (installed), and Debian's required/important base."""
     declared = declared_packages()
     closure = subprocess.run(
-        ["apt-cache", "depends", "--recurse", "--installed", "--no-recommends", "--no-suggests",
-         "--no-conflicts", "--no-breaks", "--no-replaces", "--no-enhances", *declared],
-        capture_output=True, text=True, check=True,
+        [
+            "apt-cache",
+            "depends",
+            "--recurse",
+            "--installed",
+            "--no-recommends",
+            "--no-suggests",
+            "--no-conflicts",
+            "--no-breaks",
+            "--no-replaces",
+            "--no-enhances",
+            *declared,
+        ],
+        capture_output=True,
+        text=True,
+        check=True,
     ).stdout
     names = {line.strip() for line in closure.splitlines() if line and not line.startswith(" ")}
     base = subprocess.run(
         ["dpkg-query", "-W", "-f=${Package} ${Priority}\n"], capture_output=True, text=True, check=True
     ).stdout
-    names |= {line.split()[0] for line in base.splitlines() if line.split()[1:] in (["required"], ["important"])}
+    names |= {
+        line.split()[0] for line in base.splitlines() if line.split()[1:] in (["required"], ["important"])
+    }
     return frozenset(name.split(":")[0] for name in names | set(declared))
 
 
@@ -167,7 +182,10 @@ def test_declared_packages_are_installed_by_the_set_up() -> None:
     """What etc/system-packages lists is installed (./Alltest ran the set-up before the tests)."""
     missing = subprocess.run(
         ["bash", "-c", ". etc/system-packages.sh && systemPackagesMissing"],
-        cwd=ROOT, capture_output=True, text=True, check=True,
+        cwd=ROOT,
+        capture_output=True,
+        text=True,
+        check=True,
     ).stdout.split()
     assert missing == []
     listed = subprocess.run(["etc/system-packages.sh", "--list"], cwd=ROOT, capture_output=True, text=True)
@@ -181,7 +199,7 @@ def test_scan_finds_the_programs_we_know_the_code_runs() -> None:
     for program, package in KNOWN.items():
         found = resolve(program)
         assert found is not None, f"{program} is not installed"
-        assert owner(found) == package or owner(os.path.realpath(found)) == package or package == "openmpi-bin"
+        assert owner(found) == package, (program, found, owner(found))
 
 
 def test_every_program_and_path_comes_from_a_declared_package() -> None:
@@ -199,7 +217,7 @@ def test_every_program_and_path_comes_from_a_declared_package() -> None:
 
 
 def test_debian_examples_come_from_the_fetched_source_tree() -> None:
-    """Debian's fluidisedBed is read from .openfoam/ (./Allwmake), so package openfoam-examples is not needed."""
+    """Debian's fluidisedBed comes from .openfoam/ (./Allwmake): package openfoam-examples is not needed."""
     assert "openfoam-examples" not in declared_packages()
     binary_package_examples = [n for n in used_names() if n.startswith("/") and "openfoam-examples" in n]
     assert binary_package_examples == []

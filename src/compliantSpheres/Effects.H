@@ -59,7 +59,8 @@ struct Effects
 
     //- Read "all", "none" or names joined by '+' (or ','); surrounding
     //  blanks are ignored and an empty text means "all", as in the Python
-    //  reference.  Unknown names throw InputError("effects", ...).
+    //  reference.  Unknown names, and separators with no name ("+"), throw
+    //  InputError("effects", ...).
     //  (The consistency of the combination is checked by check().)
     static Effects parse(const std::string& spelling)
     {
@@ -68,18 +69,22 @@ struct Effects
         if (text == "none") return none();
 
         Effects effects;
+        bool named = false;
         std::string::size_type start = 0;
         while (start <= text.size())
         {
             std::string::size_type end = text.find_first_of("+,", start);
             if (end == std::string::npos) end = text.size();
             const std::string name = trimmed(text.substr(start, end - start));
+            start = end + 1;
+            if (name.empty()) continue;
+            named = true;
             if (name == "pairDistribution") effects.pairDistribution = true;
             else if (name == "friction") effects.friction = true;
             else if (name == "correlation") effects.correlation = true;
             else if (name == "compliance") effects.compliance = true;
             else if (name == "contactNetwork") effects.contactNetwork = true;
-            else if (!name.empty())
+            else
             {
                 throw InputError
                 (
@@ -87,7 +92,11 @@ struct Effects
                     "unknown effect '" + name + "'"
                 );
             }
-            start = end + 1;
+        }
+        if (!named)
+        {
+            // "+" or "," alone: no effect named, so neither all nor none
+            throw InputError("effects", text, admissibleSpelling(), "it names no effect");
         }
         return effects;
     }

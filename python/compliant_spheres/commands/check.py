@@ -17,6 +17,11 @@ def register(commands: argparse._SubParsersAction) -> None:
     parser.add_argument(
         "--tolerance", type=float, default=1e-4, help="max relative error allowed (default 1e-4)"
     )
+    parser.add_argument(
+        "--latest",
+        action="store_true",
+        help="check the latest time even if the run stopped before its end time (default: refuse, exit 2)",
+    )
     parser.set_defaults(handler=handle)
 
 
@@ -24,6 +29,6 @@ def handle(args: argparse.Namespace) -> int:
     """Handle `check`."""
     from ..harness.check import check_case
 
-    report = check_case(args.case, args.tolerance)
+    report = check_case(args.case, args.tolerance, args.latest)
     print(report.table())
     return 0 if report.passed else 1

@@ -4,11 +4,14 @@ from __future__ import annotations
 
 import argparse
 import json
+import math
 import sys
 from pathlib import Path
 
+import numpy as np
+
 from ..model import RADIAL_MODELS, RESTITUTION_MODELS, kappa_star
-from ..table import evaluate_table, format_value, model_from_key
+from ..table import evaluate_table, format_value, model_from_key, overflow_message
 
 
 def register(commands: argparse._SubParsersAction) -> None:
@@ -42,6 +45,14 @@ def register(commands: argparse._SubParsersAction) -> None:
     parser.set_defaults(handler=handle)
 
 
+def _json_value(value: object) -> object:
+    """A JSON value: strings as they are, finite numbers as floats, NaN and ±inf as null (JSON has none)."""
+    if isinstance(value, str):
+        return value
+    number = float(value)
+    return number if math.isfinite(number) else None
+
+
 def handle(args: argparse.Namespace) -> int:
     """Handle `evaluate`."""
     if args.input or args.output:
@@ -73,8 +84,11 @@ def handle(args: argparse.Namespace) -> int:
         args.radial,
         args.restitution,
     )
+    if not args.effects.strip():
+        raise ValueError("--effects = '' names no effect; admissible: all, none or names joined by +")
     model = model_from_key(key)
-    out = model.evaluate(args.phi, args.shear_rate, args.div_u)
+    with np.errstate(all="ignore"):  # an overflow is reported by name below
+        out = model.evaluate(args.phi, args.shear_rate, args.div_u)
     values: dict[str, object] = {
         "T": float(out.T),
         "p": float(out.p),
@@ -93,10 +107,19 @@ def handle(args: argparse.Namespace) -> int:
         "p_star": float(out.p_star),
         "s_star": float(out.s_star),
     }
+    row = {"shear_rate": repr(args.shear_rate), "div_u": repr(args.div_u)}
+    columns = {name: np.atleast_1d(value) for name, value in values.items()}
+    message = overflow_message(columns, row, 0)
+    if message is not None:
+        raise ValueError(message.replace("shear_rate =", "--shear-rate =").replace("div_u =", "--div-u ="))
     if args.kn is not None and args.shear_rate > 0:
-        values["kappa_star"] = kappa_star(args.kn, args.rho_p, args.sigma, args.shear_rate)
+        with np.errstate(all="ignore"):
+            kappa = float(
+                kappa_star(np.float64(args.kn), args.rho_p, args.sigma, np.float64(args.shear_rate))
+            )
+        values["kappa_star"] = kappa  # inf where u' underflows: a rigid limit, said as such
     if args.json:
-        print(json.dumps({k: (v if isinstance(v, str) else float(v)) for k, v in values.items()}))
+        print(json.dumps({k: _json_value(v) for k, v in values.items()}, allow_nan=False))
     else:
         for name, value in values.items():
             print(f"{name:20s} {format_value(value)}")

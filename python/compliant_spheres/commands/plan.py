@@ -25,6 +25,9 @@ def register(commands: argparse._SubParsersAction) -> None:
     parser.add_argument(
         "--case", type=Path, help="also write the case with the kept effects into this folder"
     )
+    parser.add_argument(
+        "--overwrite", action="store_true", help="replace a case compliant-spheres wrote in CASE before"
+    )
     parser.add_argument("--json", action="store_true", help="print the plan as JSON instead of a table")
     parser.set_defaults(handler=handle)
 
@@ -53,7 +56,9 @@ def handle(args: argparse.Namespace) -> int:
         from ..harness.pipeline import prepare_case
 
         planned = replace(scene, model=replace(options, effects=plan.effects.spelling()))
-        print(f"case with effects {plan.effects.spelling()}: {prepare_case(planned, args.case)}")
+        print(
+            f"case with effects {plan.effects.spelling()}: {prepare_case(planned, args.case, args.overwrite)}"
+        )
     return 0
 
 

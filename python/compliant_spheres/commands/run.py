@@ -30,7 +30,8 @@ def register(commands: argparse._SubParsersAction) -> None:
     parser.add_argument(
         "--overwrite",
         action="store_true",
-        help="regenerate CASE even if it holds results of an earlier run (they are deleted)",
+        help="replace the case compliant-spheres wrote in CASE before (its results are deleted); "
+        "a folder it did not write is never touched",
     )
     parser.set_defaults(handler=handle)
 
@@ -42,21 +43,22 @@ def _interrupt(signum: int, frame: object) -> None:
 
 def handle(args: argparse.Namespace) -> int:
     """Handle `run`."""
-    from ..harness.pipeline import run_scene, written_times
+    from ..harness.pipeline import run_scene
     from ..harness.scene import load_scene
 
-    scene = load_scene(args.scene)
+    if args.resume and args.overwrite:
+        raise ValueError("--resume and --overwrite exclude each other: carry on, or start afresh")
+    scene = load_scene(args.scene)  # scene.name is a checked folder name (folders.check_name)
     case = args.case or Path("results") / "cases" / scene.name
-    written = written_times(case)
-    if written and not (args.resume or args.overwrite):
-        raise ValueError(
-            f"{case} holds the results of an earlier run (times {written[0]} … {written[-1]}); "
-            "add --resume to carry on from them or --overwrite to delete them and start afresh"
-        )
     previous = signal.signal(signal.SIGTERM, _interrupt)  # SIGTERM behaves like Ctrl-C
     try:
         outcome = run_scene(
-            scene, case, progress=not args.no_progress, tolerance=args.tolerance, resume=args.resume
+            scene,
+            case,
+            progress=not args.no_progress,
+            tolerance=args.tolerance,
+            resume=args.resume,
+            overwrite=args.overwrite,
         )
     except KeyboardInterrupt:
         print(

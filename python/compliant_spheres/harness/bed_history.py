@@ -18,11 +18,10 @@ from dataclasses import dataclass
 from pathlib import Path
 
 import numpy as np
-from fluidfoam import readscalar, readvector
 from PyFoam.RunDictionary.ParsedParameterFile import ParsedParameterFile
 
 from .fluidised_bed import block_geometry
-from .read import NUMBER
+from .read import NUMBER, read_internal_field
 
 
 @dataclass(frozen=True)
@@ -73,12 +72,7 @@ def written_times(case: Path) -> list[str]:
 
 def _read(case: Path, time: str, name: str, count: int) -> np.ndarray:
     """A scalar field's cell values (a uniform field expanded)."""
-    try:
-        values = np.atleast_1d(np.asarray(readscalar(str(case), time, name, verbose=False), dtype=float))
-    except ValueError:  # a field PyFoam wrote (0/alpha.particles): the count on the keyword's line
-        internal = ParsedParameterFile(str(Path(case) / time / name))["internalField"]
-        values = np.atleast_1d(np.asarray(internal.val, dtype=float))
-    return np.full(count, values[0]) if values.size == 1 else values
+    return read_internal_field(Path(case) / time / name, count)
 
 
 def _particle_density(case: Path) -> float:
@@ -118,7 +112,7 @@ def bed_history(case: Path, threshold: float = 0.1) -> BedHistory:
         if weight is None:
             weight = rho_p * g * alpha.sum() * cell_volume / area
         pressure = _read(case, time, "p", count)
-        velocity = np.asarray(readvector(str(case), time, "U.particles", verbose=False), dtype=float)
+        velocity = read_internal_field(case / time / "U.particles", count)
         finite = bool(
             np.all(np.isfinite(alpha)) and np.all(np.isfinite(pressure)) and np.all(np.isfinite(velocity))
         )

@@ -14,6 +14,7 @@ from PyFoam.Basics.DataStructures import DictProxy
 
 from ..model import Effects
 from .foam_files import write_dictionary
+from .folders import claim
 from .scene import Scene
 from .scene_file import write_case_scene
 
@@ -256,12 +257,12 @@ def write_common(scene: Scene, case: Path, gravity: tuple[float, float, float]) 
     write_dictionary(system / "decomposeParDict", decompose_par_dict(scene.parallel.ranks))
 
 
-def write_case(scene: Scene, case: Path) -> Path:
-    """Write the whole case of a scene into a folder (created; existing files replaced)."""
+def write_case(scene: Scene, case: Path, overwrite: bool = False) -> Path:
+    """Write the whole case of a scene into a new or empty folder, or replace a case we wrote
+    there (overwrite); any other folder is refused (folders.claim)."""
     from .kinds import SCENE_KINDS
 
-    case = Path(case)
-    case.mkdir(parents=True, exist_ok=True)
+    case = claim(Path(case), "case", overwrite=overwrite)
     gravity = SCENE_KINDS[scene.kind].write(scene, case)
     write_common(scene, case, gravity)
     write_case_scene(scene, case)

@@ -2,13 +2,14 @@
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass
 from pathlib import Path
 
 import numpy as np
 
 from .homogeneous_shear import cell_centres_y
-from .read import CaseFields, read_fields
+from .read import CaseFields, latest_time, read_fields
 from .scene import Scene
 from .scene_file import load_case_scene
 
@@ -106,10 +107,25 @@ def check_homogeneous_shear(scene: Scene, fields: CaseFields, case: Path, tolera
     return CheckReport(case, fields.time, errors, tolerance, regime)
 
 
-def check_case(case: Path, tolerance: float = DEFAULT_TOLERANCE) -> CheckReport:
-    """Check a finished case against the reference (its scene is read from CASE/scene.toml)."""
+def reached_end(scene: Scene, time: str) -> bool:
+    """Whether a written time is the scene's end time (to the solver's time precision)."""
+    return abs(float(time) - scene.numerics.end_time) <= 1e-9 * scene.numerics.end_time + 1e-12
+
+
+def check_case(case: Path, tolerance: float = DEFAULT_TOLERANCE, latest: bool = False) -> CheckReport:
+    """Check a finished case against the reference (its scene is read from CASE/scene.toml); a run
+    that stopped before its end time is refused unless `latest` (check its latest time anyway)."""
     case = Path(case)
     scene = load_case_scene(case)
     if scene.kind != "homogeneousShear":
         raise ValueError(f"{case}: scene.kind = {scene.kind!r} has no exact reference to check against")
-    return check_homogeneous_shear(scene, read_fields(case), case, tolerance)
+    if not (tolerance > 0 and math.isfinite(tolerance)):
+        raise ValueError(f"--tolerance = {tolerance!r} is out of range; admissible: a finite number > 0")
+    time = latest_time(case)
+    if not (latest or reached_end(scene, time)):
+        raise ValueError(
+            f"{case}: the run stopped at t = {time}, before its end time {scene.numerics.end_time:g}: "
+            "its fields are not the result; resume it (run --resume), or add --latest to check t = "
+            f"{time} anyway"
+        )
+    return check_homogeneous_shear(scene, read_fields(case, time), case, tolerance)

@@ -2,8 +2,8 @@
 
 The example (glass beads, σ = 300 µm, ρp = 2500 kg/m³, in air blown in at 0.25 m/s through a
 0.15 m × 1 m column, half filled at α = 0.55) ships with `phasePressure` selected, its fields
-partly gzipped in Debian's binary package, an `alpha.particles.orig` + `setFieldsDict` and no Allrun. `prepare_fluidised_bed`
-copies it into a folder and selects either
+partly gzipped in Debian's binary package, an `alpha.particles.orig` + `setFieldsDict` and no
+Allrun. `prepare_fluidised_bed` copies it into a folder and selects either
 
 - `kineticTheory` — Debian's stock kinetic theory with `equilibrium on` (its own coefficients), or
 - `compliantSpheres` — our model (libs, `compliantSpheresCoeffs`, the divergence scheme its

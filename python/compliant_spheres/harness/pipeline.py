@@ -10,12 +10,13 @@ is kept as `log.twoPhaseEulerFoam.<n>`. A case generated from a different scene 
 
 from __future__ import annotations
 
-import shutil
 from dataclasses import dataclass
 from pathlib import Path
 
 from .case import write_case
 from .check import DEFAULT_TOLERANCE, CheckReport, check_case
+from .folders import marked_as
+from .read import cell_count, fields_complete, time_folders
 from .run import RunRecord, run_case
 from .scene import Scene
 from .scene_file import CASE_SCENE, scene_to_toml
@@ -31,26 +32,9 @@ class SceneOutcome:
     check: CheckReport | None
 
 
-def written_times(case: Path) -> list[str]:
-    """The time folders after 0 a case holds, in time order (none if it does not exist)."""
-    if not Path(case).is_dir():
-        return []
-    times = []
-    for folder in Path(case).iterdir():
-        try:
-            if folder.is_dir() and float(folder.name) > 0:
-                times.append(folder.name)
-        except ValueError:
-            continue
-    return sorted(times, key=float)
-
-
-def prepare_case(scene: Scene, case: Path, fresh: bool = True) -> Path:
-    """Write the case (a fresh folder unless told to keep what is there)."""
-    case = Path(case)
-    if fresh and case.exists():
-        shutil.rmtree(case)
-    return write_case(scene, case)
+def prepare_case(scene: Scene, case: Path, overwrite: bool = False) -> Path:
+    """Write the case into a new or empty folder, or replace our own case there (overwrite)."""
+    return write_case(scene, case, overwrite=overwrite)
 
 
 def resumable(scene: Scene, case: Path) -> bool:
@@ -58,6 +42,8 @@ def resumable(scene: Scene, case: Path) -> bool:
     case = Path(case)
     if not case.exists():
         return False
+    if marked_as(case) != "case":
+        return False  # not ours: write_case refuses it by name
     carried = case / CASE_SCENE
     if not carried.is_file() or carried.read_text() != scene_to_toml(scene):
         raise ValueError(
@@ -68,19 +54,29 @@ def resumable(scene: Scene, case: Path) -> bool:
 
 
 def set_aside_incomplete_times(case: Path) -> list[Path]:
-    """Rename time folders that lack a field of 0/ to <time>.incomplete; return them."""
+    """Rename time folders that lack a field of 0/ to <time>.incomplete, and the latest ones whose
+    fields do not read whole (cut short by a crash, empty) likewise; return them."""
     case = Path(case)
-    wanted = {path.name for path in (case / "0").iterdir() if path.is_file()}
+    wanted = sorted(p.name for p in (case / "0").iterdir() if p.is_file() and not p.name.endswith(".orig"))
     moved = []
-    for folder in case.iterdir():
-        try:
-            time = float(folder.name)
-        except ValueError:
-            continue
-        if folder.is_dir() and time > 0 and not wanted <= {path.name for path in folder.iterdir()}:
-            target = folder.with_name(folder.name + ".incomplete")
-            folder.rename(target)
-            moved.append(target)
+
+    def set_aside(folder: Path) -> None:
+        target = folder.with_name(folder.name + ".incomplete")
+        number = 1
+        while target.exists():  # an earlier resume set this time aside already: keep both
+            target, number = folder.with_name(f"{folder.name}.incomplete.{number}"), number + 1
+        folder.rename(target)
+        moved.append(target)
+
+    for time in time_folders(case):
+        folder = case / time
+        if not set(wanted) <= {path.name for path in folder.iterdir()}:
+            set_aside(folder)
+    cells = cell_count(case)
+    for time in reversed(time_folders(case)):  # OpenFOAM starts from the latest: it must read whole
+        if fields_complete(case / time, wanted, cells) is None:
+            break
+        set_aside(case / time)
     return moved
 
 
@@ -101,14 +97,16 @@ def run_scene(
     progress: bool = False,
     tolerance: float = DEFAULT_TOLERANCE,
     resume: bool = False,
+    overwrite: bool = False,
 ) -> SceneOutcome:
-    """Generate, run and (where exact) check one scene; with resume, continue an interrupted run."""
+    """Generate, run and (where exact) check one scene; with resume, continue an interrupted run;
+    with overwrite, replace a case written earlier (folders.claim)."""
     if resume and resumable(scene, case):
         set_aside_incomplete_times(case)
         keep_solver_log(case)
         record = run_case(case, scene.numerics.end_time, scene.parallel.ranks, progress, mesh=False)
     else:
-        prepare_case(scene, case)
+        prepare_case(scene, case, overwrite=overwrite)
         record = run_case(case, scene.numerics.end_time, scene.parallel.ranks, progress)
     report = check_case(case, tolerance) if scene.kind == "homogeneousShear" else None
     return SceneOutcome(record, report)

@@ -13,6 +13,7 @@ from pathlib import Path
 from typing import Any
 
 from ..model import Closures, CompliantSpheres, Effects, Limiters, Material, SolveControls
+from .folders import check_name
 from .kinds import SCENE_KINDS
 from .plan import PlanSpec, plan_effects, plan_from_table
 
@@ -120,6 +121,9 @@ SECTIONS: dict[str, type] = {
     "numerics": Numerics,
     "parallel": Parallel,
 }
+MAX_CELLS = 1_000_000  # cells a scene may ask for (memory of this 24 GiB, 2-core machine)
+MAX_STEPS = 10_000_000  # time steps a scene may ask for
+MAX_WRITES = 10_000  # written time folders a scene may ask for
 MATERIAL_KEYS = ("sigma", "rho_p", "e", "mu", "beta0", "kn", "youngs_modulus", "kappa_star", "phic")
 
 
@@ -164,15 +168,35 @@ def _check_ranges(fluid: Fluid, mesh: Mesh, numerics: Numerics, parallel: Parall
     """The fluid and numerical ranges (each kind's [flow] dataclass checks its own)."""
     _positive("fluid.mu", fluid.mu)
     _positive("fluid.molecular_weight", fluid.molecular_weight)
-    if not 2 <= mesh.cells_across <= 100000:
-        raise ValueError(f"mesh.cells_across = {mesh.cells_across} is out of range; admissible: 2..100000")
-    if not 1 <= mesh.cells_along <= 100000:
-        raise ValueError(f"mesh.cells_along = {mesh.cells_along} is out of range; admissible: 1..100000")
+    if not 2 <= mesh.cells_across <= MAX_CELLS:
+        raise ValueError(
+            f"mesh.cells_across = {mesh.cells_across} is out of range; admissible: 2..{MAX_CELLS}"
+        )
+    if not 1 <= mesh.cells_along <= MAX_CELLS:
+        raise ValueError(f"mesh.cells_along = {mesh.cells_along} is out of range; admissible: 1..{MAX_CELLS}")
+    cells = mesh.cells_across * mesh.cells_along
+    if cells > MAX_CELLS:
+        raise ValueError(
+            f"mesh.cells_across × mesh.cells_along = {cells} is out of range; admissible: <= {MAX_CELLS} "
+            "cells (what twoPhaseEulerFoam holds in this machine's memory, ~3 kB a cell, with room)"
+        )
     _positive("numerics.delta_t", numerics.delta_t)
     _positive("numerics.end_time", numerics.end_time)
     _positive("numerics.write_interval", numerics.write_interval)
     if numerics.delta_t > numerics.end_time:
         raise ValueError(f"numerics.delta_t = {numerics.delta_t} is out of range; admissible: <= end_time")
+    steps = numerics.end_time / numerics.delta_t
+    if steps > MAX_STEPS:
+        raise ValueError(
+            f"numerics.delta_t = {numerics.delta_t!r} is out of range: end_time/delta_t = {steps:.3g} steps; "
+            f"admissible: <= {MAX_STEPS:.0e} steps (days of CPU here even on a small mesh)"
+        )
+    writes = numerics.end_time / (numerics.write_interval or numerics.end_time)
+    if writes > MAX_WRITES:
+        raise ValueError(
+            f"numerics.write_interval = {numerics.write_interval!r} is out of range: {writes:.3g} time "
+            f"folders; admissible: <= {MAX_WRITES} written times"
+        )
     if not 1 <= parallel.ranks <= mesh.cells_across:
         raise ValueError(f"parallel.ranks = {parallel.ranks} is out of range; admissible: 1..cells_across")
 
@@ -220,9 +244,8 @@ def scene_from_dict(raw: dict[str, Any], default_name: str = "scene") -> Scene:
     _check_ranges(parts["fluid"], parts["mesh"], parts["numerics"], parts["parallel"])
     material = _material(raw, parts["flow"].shear_rate)
     plan = plan_from_table(raw["plan"]) if "plan" in raw else None
-    scene = Scene(
-        name=str(header.get("name", default_name)), kind=kind, material=material, plan=plan, **parts
-    )
+    name = check_name(header.get("name", default_name))
+    scene = Scene(name=name, kind=kind, material=material, plan=plan, **parts)
     try:
         scene = _resolve_planned_effects(scene)
         Effects.parse(scene.model.effects)

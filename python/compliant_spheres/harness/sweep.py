@@ -1,17 +1,20 @@
 """A grid of homogeneous-shear scenes across both regimes and κ* = 1e1 … 1e11.
 
-Points run concurrently (up to the cores available). Each finished point leaves
-`outcome.json` in its case folder, written atomically after its check; a restarted sweep
-skips those and reruns only the points that had not finished, so an interrupted sweep
-loses nothing and repeats nothing. The report is rebuilt from the outcome files.
+Points run concurrently (up to the cores available). Each point's folder is named by its
+readable parameters and a hash of its whole scene, so two points never share one. A finished
+point leaves `outcome.json` (written atomically once its run ended); a restarted sweep skips
+those and reruns only the points that had not finished, so an interrupted sweep loses nothing
+and repeats nothing. Verdicts are never stored: every sweep checks every point's fields
+afresh against the reference with the tolerance it is given. The output folder is marked as
+the sweep's (folders.py) and locked while a sweep writes into it.
 """
 
 from __future__ import annotations
 
 import csv
+import hashlib
 import json
 import os
-import shutil
 import signal
 import tempfile
 from collections.abc import Sequence
@@ -22,11 +25,14 @@ from pathlib import Path
 from tqdm import tqdm
 
 from ..model import Material
+from .check import check_case
+from .folders import claim, locked
 from .homogeneous_shear import CouetteFlow
 from .pipeline import run_scene
 from .read import read_fields
 from .run import terminate_all
 from .scene import ModelOptions, Numerics, Scene
+from .scene_file import scene_to_toml
 
 DEFAULT_KAPPAS: tuple[float, ...] = (1e1, 1e3, 1e5, 1e7, 1e9, 1e11)
 DEFAULT_PHIS: tuple[float, ...] = (0.50, 0.56, 0.60, 0.62)
@@ -49,9 +55,15 @@ def base_scene() -> Scene:
     )
 
 
-def point_name(kappa: float | None, phi: float) -> str:
-    """A folder name per point, e.g. k1e+05_phi0.600 or rigid_phi0.500."""
+def point_label(kappa: float | None, phi: float) -> str:
+    """The readable part of a point's name, e.g. k1e+05_phi0.600 or rigid_phi0.500."""
     return f"{'rigid' if kappa is None else f'k{kappa:.0e}'}_phi{phi:.3f}"
+
+
+def point_name(scene: Scene) -> str:
+    """A point's folder: its readable label and the hash of its exact scene (label_1a2b3c4d5e)."""
+    digest = hashlib.sha256(scene_to_toml(replace(scene, name="point")).encode()).hexdigest()[:10]
+    return f"{scene.name}_{digest}"
 
 
 def sweep_scenes(
@@ -69,20 +81,20 @@ def sweep_scenes(
             material = replace(m, kn=kappa * m.rho_p * m.sigma**3 * rate**2)
             scenes.append(
                 replace(
-                    base, name=point_name(kappa, phi), material=material, flow=replace(base.flow, phi=phi)
+                    base, name=point_label(kappa, phi), material=material, flow=replace(base.flow, phi=phi)
                 )
             )
     for phi in rigid_phis:
         scenes.append(
             replace(
                 base,
-                name=point_name(None, phi),
+                name=point_label(None, phi),
                 material=replace(m, kn=None),
                 model=replace(base.model, effects=RIGID),
                 flow=replace(base.flow, phi=phi),
             )
         )
-    return scenes
+    return [replace(scene, name=point_name(scene)) for scene in scenes]
 
 
 def _write_json_atomically(path: Path, record: dict) -> None:
@@ -92,11 +104,17 @@ def _write_json_atomically(path: Path, record: dict) -> None:
     os.replace(handle.name, path)
 
 
-def run_point(scene: Scene, case: Path, tolerance: float) -> dict:
-    """Run and check one point; record the outcome beside its case."""
-    outcome = run_scene(scene, case, tolerance=tolerance)
+def run_point(scene: Scene, case: Path) -> None:
+    """Run one point (replacing what an unfinished earlier try left) and mark it finished."""
+    outcome = run_scene(scene, case, overwrite=True)
+    _write_json_atomically(case / OUTCOME, {"name": scene.name, "seconds": sum(outcome.run.seconds.values())})
+
+
+def point_outcome(scene: Scene, case: Path, tolerance: float) -> dict:
+    """A finished point checked now against the reference at `tolerance` (verdicts are not stored)."""
+    run = json.loads((case / OUTCOME).read_text())
+    check = check_case(case, tolerance)
     fields = read_fields(case)
-    assert outcome.check is not None
     rate, m = scene.flow.shear_rate, scene.material
     scale = m.rho_p * m.sigma**2 * rate**2
     shear_stress = float((m.rho_p * fields.alpha * fields.nut * rate).mean())
@@ -104,25 +122,26 @@ def run_point(scene: Scene, case: Path, tolerance: float) -> dict:
         "name": scene.name,
         "kappa_star": scene.kappa_star if m.has_stiffness else None,
         "phi": scene.flow.phi,
-        "regime": outcome.check.regime,
-        "passed": outcome.check.passed,
+        "regime": check.regime,
+        "passed": check.passed,
         "p_star": float(fields.p.mean()) / scale,
         "s_star": shear_stress / scale,
         "ratio": shear_stress / float(fields.p.mean()),
         "T_star": float(fields.T.mean()) / (m.sigma * rate) ** 2,
-        "seconds": sum(outcome.run.seconds.values()),
-        **{f"{e.quantity}_max_error": e.max_error for e in outcome.check.errors},
+        "seconds": run["seconds"],
+        "tolerance": tolerance,
+        **{f"{e.quantity}_max_error": e.max_error for e in check.errors},
     }
-    _write_json_atomically(case / OUTCOME, record)
     return record
 
 
-def finished(case: Path) -> dict | None:
-    """The outcome of a finished point, None if it has not finished."""
+def finished(case: Path) -> bool:
+    """Whether a point's run has finished (its outcome.json is there and whole)."""
     try:
-        return json.loads((case / OUTCOME).read_text())
+        json.loads((case / OUTCOME).read_text())
     except (FileNotFoundError, json.JSONDecodeError):
-        return None
+        return False
+    return True
 
 
 def _raise_interrupt(signum: int, frame: object) -> None:
@@ -137,20 +156,26 @@ def run_sweep(
     tolerance: float = 1e-4,
     progress: bool = True,
 ) -> list[dict]:
-    """Run every unfinished point (concurrently) and return all outcomes, in grid order."""
-    points = Path(out) / "points"
-    points.mkdir(parents=True, exist_ok=True)
-    todo = [s for s in scenes if finished(points / s.name) is None]
-    for scene in todo:  # a point that had started but not finished is rerun from scratch
-        shutil.rmtree(points / scene.name, ignore_errors=True)
+    """Run every unfinished point (concurrently) and return all outcomes, checked now, in grid order."""
+    out = claim(Path(out), "sweep", keep=True)
+    with locked(out):
+        points = claim(out / "points", "sweep", keep=True)
+        _run_unfinished(
+            points, [s for s in scenes if not finished(points / s.name)], len(scenes), workers, progress
+        )
+        return [point_outcome(s, points / s.name, tolerance) for s in scenes]
+
+
+def _run_unfinished(
+    points: Path, todo: Sequence[Scene], total: int, workers: int | None, progress: bool
+) -> None:
+    """Run the points not yet finished, concurrently (an unfinished one is rerun from scratch)."""
     workers = workers or os.cpu_count() or 1
     previous = signal.signal(signal.SIGTERM, _raise_interrupt)
-    bar = tqdm(
-        total=len(scenes), initial=len(scenes) - len(todo), desc="sweep", unit="point", disable=not progress
-    )
+    bar = tqdm(total=total, initial=total - len(todo), desc="sweep", unit="point", disable=not progress)
     try:
         with ThreadPoolExecutor(max_workers=workers) as pool:
-            pending = {pool.submit(run_point, s, points / s.name, tolerance) for s in todo}
+            pending = {pool.submit(run_point, s, points / s.name) for s in todo}
             try:
                 while pending:
                     done, pending = wait(pending, timeout=0.5, return_when=FIRST_COMPLETED)
@@ -165,7 +190,6 @@ def run_sweep(
     finally:
         bar.close()
         signal.signal(signal.SIGTERM, previous)
-    return [finished(points / s.name) for s in scenes]
 
 
 def write_sweep_csv(outcomes: Sequence[dict], path: Path) -> None:

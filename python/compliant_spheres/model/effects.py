@@ -42,7 +42,7 @@ class Effects:
 
     @classmethod
     def parse(cls, spelling: str | Effects | None) -> Effects:
-        """Read `all`, `none` or names joined by `+` (an empty string means all)."""
+        """Read `all`, `none` or names joined by `+` (an empty string means all; `+` alone is an error)."""
         if isinstance(spelling, Effects):
             return spelling
         text = (spelling or "all").strip()
@@ -52,7 +52,7 @@ class Effects:
             return cls.none()
         names = [name.strip() for name in text.replace(",", "+").split("+") if name.strip()]
         unknown = [name for name in names if name not in EFFECT_NAMES]
-        if unknown:
+        if unknown or not names:  # "+" alone names no effect: neither all nor none
             raise out_of_range(
                 "effects", text, "all, none or names joined by + from " + ", ".join(EFFECT_NAMES)
             )

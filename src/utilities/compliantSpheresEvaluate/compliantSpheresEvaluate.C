@@ -19,9 +19,13 @@ Description
     in full double precision (%.17g); `nan` for inadmissible points (rigid
     spheres at phi >= phic), whose regime is spelled `inadmissible`.
 
-    A bad row is reported with its 1-based data row number and the reason;
-    the run then exits with status 1 and writes no output file (the table is
-    written to a temporary file that is renamed only when every row passed).
+    A bad file, header or row is reported as `<input>: <reason>` with its
+    1-based data row number; an admissible state whose result overflows
+    double precision is such an error too (never a NaN result).  The run then
+    exits with status 2 (as every bad argument) and writes no output file
+    (the table is written to a temporary file that is renamed only when every
+    row passed).  A UTF-8 byte-order mark is skipped, blank lines are not
+    rows, a NUL byte makes the file not a CSV file.
 
 Usage
     compliantSpheresEvaluate -input states.csv -output results.csv
@@ -107,7 +111,7 @@ void printUsage(std::FILE* stream)
 }
 
 
-//- A bad input: the message is printed as it is, exit status 1
+//- A bad input: the message is printed after the input's name, exit status 2
 struct TableError : public std::runtime_error
 {
     explicit TableError(const std::string& message)
@@ -252,6 +256,47 @@ std::string describe(const compliantSpheres::InputError& error, long row)
 }
 
 
+void appendNumber(std::string& line, double value);
+
+
+//- An admissible state must give finite numbers: an overflow is an error
+//  naming the row and the state as written (the Python reader's message)
+void requireFinite
+(
+    const compliantSpheres::Result& result,
+    const std::string& shearRate,
+    const std::string& divU,
+    long row
+)
+{
+    if (result.regime == compliantSpheres::Regime::inadmissible) return;
+    const std::pair<const char*, double> values[] =
+    {
+        {"T", result.T}, {"p", result.p}, {"s", result.s},
+        {"ratio", result.ratio}, {"L", result.L},
+        {"collision_frequency", result.collisionFrequency},
+        {"pPrime", result.pPrime}
+    };
+    for (const auto& value : values)
+    {
+        if (!std::isfinite(value.second))
+        {
+            std::string number;
+            appendNumber(number, value.second);
+            const std::string div = trimmed(divU).empty() ? "0" : trimmed(divU);
+            throw TableError
+            (
+                rowPrefix(row) + value.first + " = " + number.substr(1)
+              + " at shear_rate = " + trimmed(shearRate) + ", div_u = " + div
+              + ": the state is beyond what the model can represent in double"
+                " precision; admissible: states whose stresses stay finite"
+                " (|shear_rate|, |div_u| far below 1e150/sigma 1/s)"
+            );
+        }
+    }
+}
+
+
 void appendNumber(std::string& line, double value)
 {
     line += ',';
@@ -272,10 +317,24 @@ std::string evaluateTable(std::istream& input, long& nRows)
     using namespace compliantSpheres;
 
     std::string line;
+    long lineNumber = 1;
     if (!std::getline(input, line))
     {
         throw TableError("the input is empty (a header row is needed)");
     }
+    // A NUL byte: a binary file, not text (the same test as the Python reader)
+    auto requireText = [&lineNumber](const std::string& text)
+    {
+        if (text.find('\0') != std::string::npos)
+        {
+            throw TableError
+            (
+                "line " + std::to_string(lineNumber)
+              + " holds a NUL byte: not a text CSV file"
+            );
+        }
+    };
+    requireText(line);
     if (line.size() >= 3 && line.compare(0, 3, "\xEF\xBB\xBF") == 0)
     {
         line.erase(0, 3);                                   // UTF-8 byte-order mark
@@ -344,6 +403,8 @@ std::string evaluateTable(std::istream& input, long& nRows)
     nRows = 0;
     while (std::getline(input, line))
     {
+        ++lineNumber;
+        requireText(line);
         if (!line.empty() && line[line.size() - 1] == '\r') line.erase(line.size() - 1);
         if (line.empty()) continue;                         // blank lines are not rows
         const long row = ++nRows;
@@ -428,6 +489,7 @@ std::string evaluateTable(std::istream& input, long& nRows)
             }
 
             const Result result = model->evaluate(phi, shearRate, divU);
+            requireFinite(result, text(shearRateColumn), text(divUColumn), row);
 
             output += line;
             appendNumber(output, result.T);
@@ -529,7 +591,7 @@ int main(int argc, char* argv[])
             argument.c_str()
         );
         printUsage(stderr);
-        return 1;
+        return 2;
     }
     if (inputPath.empty() || outputPath.empty())
     {
@@ -539,7 +601,7 @@ int main(int argc, char* argv[])
             programName
         );
         printUsage(stderr);
-        return 1;
+        return 2;
     }
 
     try
@@ -549,7 +611,7 @@ int main(int argc, char* argv[])
         {
             throw TableError
             (
-                "cannot read " + inputPath + ": " + std::strerror(errno)
+                std::string("cannot read: ") + std::strerror(errno)
             );
         }
         long nRows = 0;
@@ -563,13 +625,17 @@ int main(int argc, char* argv[])
     }
     catch (const TableError& error)
     {
-        std::fprintf(stderr, "%s: error: %s\n", programName, error.what());
-        return 1;
+        std::fprintf
+        (
+            stderr, "%s: error: %s: %s\n", programName, inputPath.c_str(),
+            error.what()
+        );
+        return 2;
     }
     catch (const std::exception& error)
     {
         std::fprintf(stderr, "%s: error: %s\n", programName, error.what());
-        return 1;
+        return 2;
     }
     return 0;
 }
