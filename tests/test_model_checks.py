@@ -145,24 +145,15 @@ TABLE = [
 ]
 
 
-# MODEL.md prints p* = 3.4834 in the Torquato/ChialvoSundaresan2013 row; the formulas give
-# 3.4833479…, which rounds to 3.4833 (3.4834 is what rounding twice, 3.48335 → 3.4834, gives).
-# Accepted here to one unit in the last printed figure; reported in the closing note.
-DOUBLE_ROUNDED = {"3.4834"}
-
-
 def agrees_to_printed_figures(value: float, printed: str) -> bool:
     """value rounded to as many significant figures as `printed` shows equals it."""
     digits = len(printed.replace(".", "").lstrip("0"))
-    if printed in DOUBLE_ROUNDED:
-        unit = 10.0 ** (math.floor(math.log10(abs(float(printed)))) - digits + 1)
-        return abs(value - float(printed)) <= unit
     return float(f"{value:.{digits - 1}e}") == float(printed)
 
 
 @pytest.mark.parametrize(("kappa", "phi", "p", "s", "ratio", "T", "closures"), TABLE)
 def test_check6_table(kappa, phi, p, s, ratio, T, closures) -> None:
-    """Check 6: the values of MODEL.md's table, to the figures it prints (5, one entry 4)."""
+    """Check 6: the values of MODEL.md's table, to the figures it prints, every entry."""
     out = dimensionless_model(kappa, 0.7, 0.5, closures=closures).evaluate(phi, 1.0)
     for computed, printed in ((out.p_star, p), (out.s_star, s), (out.ratio, ratio), (out.T_star, T)):
         assert agrees_to_printed_figures(float(computed), printed), (float(computed), printed)

@@ -63,23 +63,19 @@ def test_no_nan_and_no_negative_outside_inadmissible(python_summary: matrix.Matr
 
 
 def test_pressure_non_decreasing_in_phi(python_summary: matrix.MatrixSummary) -> None:
-    """p(φ) never falls, except at Torquato's branch switch at 0.49 (by at most its 1.2e-6 step)."""
+    """p(φ) never falls, Torquato's branch switch at 0.49 included (g0 is continuous there)."""
     assert not python_summary.decreasing, python_summary.decreasing[:5]
-    # The step is real and as large as MODEL.md's rounded constant makes it
-    assert python_summary.torquato_steps > 0
-    assert 1.0e-6 < python_summary.largest_torquato_step <= matrix.TORQUATO_STEP
+    assert python_summary.torquato_steps == 0, python_summary.largest_torquato_step
     # Round-off of the T solve: decreases of a few ulp are counted apart, and stay that small
     assert python_summary.largest_roundoff_drop < 1e-14
 
 
-def test_torquato_step_at_049_is_the_rounded_constant() -> None:
-    """The evidence of the one non-monotone point: g0 just below and at 0.49."""
+def test_torquato_g0_is_continuous_at_049() -> None:
+    """MODEL.md's corrected constant: p just below and at 0.49 agree to round-off (no step)."""
     material = Material(sigma=1.0, rho_p=1.0, e=0.7, mu=0.5)
     rigid = CompliantSpheres(material, "none", Closures("Torquato"))
     out = rigid.evaluate(np.array([0.49 - 1e-12, 0.49]), 1.0)
-    dilute = (2 - 0.49) / (2 * 0.51**3)
-    assert out.p[1] < out.p[0]
-    assert (out.p[0] - out.p[1]) / out.p[0] == pytest.approx((dilute - 5.69162) / dilute, rel=1e-4)
+    assert out.p[1] >= out.p[0] and (out.p[1] - out.p[0]) / out.p[0] < 1e-10
 
 
 def _write_states(path: Path, rows: list[list[str]]) -> None:

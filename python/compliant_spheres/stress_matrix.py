@@ -32,9 +32,8 @@ CLOSURES = (
 RCP_GAP = 1e-4
 NU_MAX = 1e3  # the OpenFOAM model's default cap, applied in the matrix so capped states are counted
 TORQUATO_BRANCH = 0.49
-# Torquato's dense-branch constant 5.69162 lies 1.2124e-6 (relative) below the dilute branch's
-# value at 0.49, (2 − 0.49)/(2 · 0.51³) = 5.6916269: g0 steps down there, and p with it by at most
-# that much (p ∝ G for rigid spheres; less when τc saturates f). MODEL.md's 6-digit constant.
+# Decreases of p at Torquato's branch switch (φ = 0.49) are counted apart: since MODEL.md's
+# correction (g_CS(0.49) exactly) there must be none; the earlier 6-digit constant made 1.2e-6.
 TORQUATO_STEP = 1.22e-6
 # Decreases this small (relative) are round-off of the T solve (tolerance 1e-14 on T^½), counted apart.
 ROUNDOFF = 1e-12

@@ -5,7 +5,9 @@
           seed      g0 = 0.85/(phic - phi)       (paper eq. 7, 0.64 -> phic as
                                                   section 4 says)
           Torquato  g0 = (2 - phi)/(2 (1 - phi)^3) for phi < 0.49,
-                    g0 = 5.69162 (phic - 0.49)/(phic - phi) above
+                    g0 = g_CS(0.49) (phic - 0.49)/(phic - phi) above, with
+                    g_CS(0.49) = 1.51/(2 0.51^3) = 5.6916269... exactly, so
+                    g0 is continuous at 0.49 (MODEL.md, corrected 2026-12-16)
                     (Torquato 1995, paper ref. 8)
 \*---------------------------------------------------------------------------*/
 
@@ -25,8 +27,10 @@ enum class RadialDistribution { seed, Torquato };
 //- Coefficient of the seed form, paper eq. 7
 const double seedContactValue = 0.85;
 
-//- g0 of Torquato's dilute branch at phi = 0.49 (Torquato 1995)
-const double torquatoFreezingValue = 5.69162;
+//- g0 of Torquato's dilute branch at phi = 0.49 (Torquato 1995), the same
+//  expression as the branch itself (and as the Python reference, term by term)
+const double torquatoFreezingValue =
+    (2.0 - 0.49)/(2.0*(1.0 - 0.49)*(1.0 - 0.49)*(1.0 - 0.49));
 
 inline const char* radialDistributionName(RadialDistribution closure)
 {

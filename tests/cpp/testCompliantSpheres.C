@@ -147,15 +147,15 @@ void testClosureValues()
         std::fabs(criticalVolumeFraction(0.2) - 0.6045) < 1e-15,
         "phic linear between points"
     );
-    // Torquato: continuous at 0.49 up to the printed constant 5.69162
-    // (the dilute branch gives 1.51/(2 0.51^3) = 5.6916269 there)
+    // Torquato: continuous at 0.49 (MODEL.md: the dense branch starts at
+    // the dilute branch's value 1.51/(2 0.51^3) = 5.6916269...)
     check
     (
         relativeDifference
         (
             g0(RadialDistribution::Torquato, 0.49 - 1e-12, 0.587),
             g0(RadialDistribution::Torquato, 0.49, 0.587)
-        ) < 2e-6,
+        ) < 1e-10,
         "Torquato g0 continuous at 0.49"
     );
     // g0' is the derivative of g0

@@ -6,7 +6,9 @@ from .errors import out_of_range
 
 RADIAL_MODELS: tuple[str, ...] = ("seed", "Torquato")
 FREEZING_POINT = 0.49  # φ where Torquato's form switches to the jamming branch
-TORQUATO_FREEZING_VALUE = 5.69162  # g0 of the dilute branch at φ = 0.49 (Torquato 1995)
+# g0 of the dilute branch at φ = 0.49, g_CS(0.49) = 5.6916269… exactly, so that g0 is continuous
+# there (MODEL.md, corrected 2026-12-16; the same expression as the C++ core, term by term)
+TORQUATO_FREEZING_VALUE = (2 - 0.49) / (2 * (1 - 0.49) * (1 - 0.49) * (1 - 0.49))
 
 
 def check_radial_model(model: str) -> str:
