@@ -303,6 +303,16 @@ def render(
     return "\n".join(lines)
 
 
+FAULTS_HEADING = "## 4. Faults and abuse"
+
+
+def kept_sections(page: Path) -> str:
+    """Section 4 of the existing page (its cases are asserted by tests/test_fault_and_abuse.py and
+    written by hand): kept as it is when the measured sections 1-3 are regenerated."""
+    text = page.read_text() if page.is_file() else ""
+    return text[text.index(FAULTS_HEADING) :] if FAULTS_HEADING in text else ""
+
+
 def write_report(
     out: Path | None = None, cases_dir: Path | None = None, progress: bool = True
 ) -> tuple[Path, bool]:
@@ -313,7 +323,7 @@ def write_report(
     cross = cross_check()
     results = run_cases(cases_dir, progress)
     bad = run_bad_inputs()
-    out.write_text(render(summary, cross, results, bad))
+    out.write_text(render(summary, cross, results, bad) + "\n" + kept_sections(out))
     passed = (
         not (summary.nonfinite or summary.negative or summary.decreasing)
         and cross.disagreements == 0
