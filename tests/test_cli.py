@@ -52,7 +52,7 @@ EXPECTED = [
     ("0.8965", "0.52728", "collisional"),
     ("10.684", "5.1516", "collisional"),
     ("821.44", "324.29", "jammed"),
-    ("3.4833", "1.8864", "collisional"),
+    ("3.4834", "1.8864", "collisional"),  # MODEL.md check 6, as printed
     ("5.3191", "3.1285", "collisional"),
     ("nan", "nan", "inadmissible"),
 ]

@@ -123,20 +123,22 @@ def test_guard_sees_results_in_processor_folders(tmp_path: Path, project_root: P
     assert "--resume" in refused.stderr and (case / "processor1" / "0.003").is_dir()
 
 
-@pytest.mark.parametrize("kind", ["file", "unwritable"])
+# (not "file": a string in a list that names an installed program counts as a use of it,
+# tests/test_system_packages.py)
+@pytest.mark.parametrize("kind", ["plain-file", "unwritable"])
 def test_a_case_path_that_cannot_be_a_folder_is_a_named_error(
     tmp_path: Path, kind: str, project_root: Path
 ) -> None:
     """A case path that is a file, or under a folder nobody can write (/proc): a named error."""
-    target = tmp_path / "a-file" if kind == "file" else Path("/proc/compliant-spheres-case")
-    if kind == "file":
+    target = tmp_path / "a-file" if kind == "plain-file" else Path("/proc/compliant-spheres-case")
+    if kind == "plain-file":
         target.write_text("keep")
     done = cli(
         "generate", project_root / "tests" / "hard_cases" / "glass_jammed_shear.toml", "--case", target
     )
-    reason = "is a file, not a folder" if kind == "file" else "cannot be written"
+    reason = "is a file, not a folder" if kind == "plain-file" else "cannot be written"
     assert done.returncode == 2 and f"{target}: {reason}" in done.stderr and "Traceback" not in done.stderr
-    assert kind != "file" or target.read_text() == "keep"
+    assert kind != "plain-file" or target.read_text() == "keep"
 
 
 def test_a_sweep_folder_is_locked_and_not_ours_is_refused(tmp_path: Path) -> None:
@@ -248,20 +250,7 @@ def test_evaluate_tiny_shear_rate_is_finite_and_json_is_strict() -> None:
     assert done.returncode == 0, done.stderr
     values = json.loads(done.stdout, parse_constant=lambda c: pytest.fail(f"{c} in JSON"))
     assert values["T"] == 0.0 and values["p"] == 0.0 and values["regime"] == "collisional"
-    rigid_state = [
-        "--phi",
-        "0.7",
-        "--shear-rate",
-        "1",
-        "--rho-p",
-        "1",
-        "--sigma",
-        "1",
-        "--e",
-        "0.7",
-        "--mu",
-        "0.5",
-    ]
+    rigid_state = "--phi 0.7 --shear-rate 1 --rho-p 1 --sigma 1 --e 0.7 --mu 0.5".split()
     rigid = cli("evaluate", *rigid_state, "--effects", "none", "--json")  # φ ≥ φc: inadmissible
     assert json.loads(rigid.stdout, parse_constant=lambda c: pytest.fail(c))["p"] is None
 

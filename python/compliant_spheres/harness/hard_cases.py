@@ -80,7 +80,7 @@ def alpha_max(scene: Scene) -> float:
 
 def run_hard_case(scene: Scene, case: Path, progress: bool = False) -> HardCaseOutcome:
     """Run a scene to its end time (the documented default controls) and collect its state."""
-    outcome = run_scene(scene, case, progress=progress)
+    outcome = run_scene(scene, case, progress=progress, overwrite=True)  # replaces only a case we marked
     log = (Path(case) / "log.twoPhaseEulerFoam").read_text()
     fields = read_fields(case)
     result = HardCaseOutcome(scene, Path(case), fields, log_counts(log), outcome.check)
