@@ -142,8 +142,7 @@ def resolve(name: str) -> str | None:
         return name if os.path.isfile(name) else None  # a folder is owned by many packages
     if not WORD.match(name):
         return None
-    found = shutil.which(name, path=os.environ.get("PATH", "") + ":/usr/bin:/usr/sbin:/sbin:/bin")
-    return found
+    return shutil.which(name, path=os.environ.get("PATH", "") + ":/usr/bin:/usr/sbin:/sbin:/bin")
 
 
 @functools.cache

@@ -14,7 +14,9 @@ import math
 import os
 import tempfile
 from collections.abc import Iterator, Mapping, Sequence
+from contextlib import contextmanager
 from pathlib import Path
+from typing import TextIO
 
 import numpy as np
 
@@ -270,21 +272,28 @@ def _check_finite(
             raise RowError(f"row {numbers[position]}: {message}")
 
 
-def write_table_atomically(path: Path, header: Sequence[str], rows: Sequence[dict[str, str]]) -> None:
-    """Write a CSV via a temporary file and rename, so no half-written output remains."""
+@contextmanager
+def atomic_text_file(path: Path) -> Iterator[TextIO]:
+    """A file to write that appears at `path` only once the block ends without error (temporary + rename)."""
     path = Path(path)
     handle = tempfile.NamedTemporaryFile(
         "w", newline="", dir=path.parent or ".", delete=False, prefix=f".{path.name}.", suffix=".tmp"
     )
     try:
         with handle:
-            writer = csv.DictWriter(handle, fieldnames=list(header))
-            writer.writeheader()
-            writer.writerows(rows)
+            yield handle
         os.replace(handle.name, path)
     except BaseException:
         Path(handle.name).unlink(missing_ok=True)
         raise
+
+
+def write_table_atomically(path: Path, header: Sequence[str], rows: Sequence[dict[str, str]]) -> None:
+    """Write a CSV via a temporary file and rename, so no half-written output remains."""
+    with atomic_text_file(path) as handle:
+        writer = csv.DictWriter(handle, fieldnames=list(header))
+        writer.writeheader()
+        writer.writerows(rows)
 
 
 def evaluate_table(input_path: Path, output_path: Path) -> int:
@@ -306,27 +315,14 @@ def evaluate_table(input_path: Path, output_path: Path) -> int:
 def _evaluate_table(input_path: Path, output_path: Path) -> int:
     """evaluate_table's work (errors not yet named by the input)."""
     _, header_line, chunks = read_rows(input_path)
-    handle = tempfile.NamedTemporaryFile(
-        "w",
-        newline="",
-        dir=output_path.parent or ".",
-        delete=False,
-        prefix=f".{output_path.name}.",
-        suffix=".tmp",
-    )
     count = 0
-    try:
-        with handle:
-            handle.write(",".join([header_line, *OUTPUT_COLUMNS]) + "\n")
-            for batch in chunks:
-                results = evaluate_rows([row for _, row in batch], first_row=count + 1)
-                handle.writelines(
-                    line + "," + ",".join(result[name] for name in OUTPUT_COLUMNS) + "\n"
-                    for (line, _), result in zip(batch, results, strict=True)
-                )
-                count += len(batch)
-        os.replace(handle.name, output_path)
-    except BaseException:
-        Path(handle.name).unlink(missing_ok=True)
-        raise
+    with atomic_text_file(output_path) as handle:
+        handle.write(",".join([header_line, *OUTPUT_COLUMNS]) + "\n")
+        for batch in chunks:
+            results = evaluate_rows([row for _, row in batch], first_row=count + 1)
+            handle.writelines(
+                line + "," + ",".join(result[name] for name in OUTPUT_COLUMNS) + "\n"
+                for (line, _), result in zip(batch, results, strict=True)
+            )
+            count += len(batch)
     return count

@@ -17,6 +17,8 @@ from collections.abc import Iterator
 from contextlib import contextmanager
 from pathlib import Path
 
+from .read import time_folders
+
 MARKER = ".compliant-spheres"
 SAFE_NAME = re.compile(r"^[A-Za-z0-9_][A-Za-z0-9_.+-]{0,99}$")
 LOCK = ".compliant-spheres.lock"
@@ -32,23 +34,12 @@ def check_name(name: str, key: str = "scene.name") -> str:
     return name
 
 
-def _is_time(name: str) -> bool:
-    """Whether a folder name is an OpenFOAM time after 0."""
-    try:
-        return float(name) > 0
-    except ValueError:
-        return False
-
-
 def written_times(case: Path) -> list[str]:
     """The time folders after 0 that a case holds, serial or in processor*/, in time order."""
     case = Path(case)
-    if not case.is_dir():
-        return []
-    times = set()
-    for folder in [case, *sorted(case.glob("processor*"))]:
-        if folder.is_dir():
-            times |= {entry.name for entry in folder.iterdir() if entry.is_dir() and _is_time(entry.name)}
+    times = set(time_folders(case))
+    for processor in sorted(case.glob("processor*")) if case.is_dir() else []:
+        times |= set(time_folders(processor))
     return sorted(times, key=float)
 
 
