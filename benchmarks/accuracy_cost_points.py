@@ -27,14 +27,14 @@ from typing import Any
 import numpy as np
 from solver_log import execution_times, seconds_per_step
 
-from compliant_spheres.harness.check import check_homogeneous_shear
-from compliant_spheres.harness.fluidised_bed import prepare_fluidised_bed, run_fluidised_bed
 from compliant_spheres.harness.pipeline import prepare_case
-from compliant_spheres.harness.read import read_fields
-from compliant_spheres.harness.run import run_case
-from compliant_spheres.harness.scene import Scene, scene_from_dict
 from compliant_spheres.model import Effects
 from compliant_spheres.model.effects import EFFECT_NAMES
+from compliant_spheres.openfoam.read import read_fields
+from compliant_spheres.openfoam.run import run_case
+from compliant_spheres.scenes import Scene, scene_from_dict
+from compliant_spheres.scenes.kinds.fluidised_bed.case import prepare_fluidised_bed, run_fluidised_bed
+from compliant_spheres.scenes.kinds.homogeneous_shear.check import check_homogeneous_shear
 
 ROOT = Path(__file__).resolve().parent.parent
 HOMOGENEOUS_SCENE = ROOT / "tutorials" / "homogeneousShear" / "scene.toml"
@@ -82,7 +82,7 @@ def homogeneous_error(scene: Scene, base: Scene, case: Path) -> float:
         scene, model=replace(scene.model, effects=base.model.effects, tolerance=base.model.tolerance)
     )
     exact = replace(exact, model=replace(exact.model, max_iterations=base.model.max_iterations))
-    report = check_homogeneous_shear(exact, read_fields(case), case, tolerance=1.0)
+    report = check_homogeneous_shear(case, exact, read_fields(case), tolerance=1.0)
     return max(e.max_error for e in report.errors if e.quantity in CHECKED)
 
 

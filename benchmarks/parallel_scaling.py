@@ -2,8 +2,8 @@
 """Parallel scaling: Debian's fluidisedBed with compliantSpheres on 1 and 2 MPI ranks; speedup and efficiency.
 
 The example at twice its resolution in each direction (default 60 x 400 = 24,000 cells),
-prepared by compliant_spheres.harness.fluidised_bed, decomposed into horizontal slabs
-(harness.case.decompose_par_dict, `simple`), run with mpirun, the rank counts alternating
+prepared by compliant_spheres.scenes.kinds.fluidised_bed, decomposed into horizontal slabs
+(scenes.case_files.decompose_par_dict, `simple`), run with mpirun, the rank counts alternating
 (1, 2, 1, 2, …) for `--repeats` rounds. Per run: the solver's wall time and its CPU time per
 step (ExecutionTime of rank 0, first `--skip` steps excluded; MPI ranks poll while they wait,
 so rank 0's CPU time tracks its wall time). Speedup S = median t(1)/median t(n), efficiency
@@ -28,10 +28,10 @@ from pathlib import Path
 from solver_log import seconds_per_step
 from tqdm import tqdm
 
-from compliant_spheres.harness.case import decompose_par_dict
-from compliant_spheres.harness.fluidised_bed import prepare_fluidised_bed
-from compliant_spheres.harness.foam_files import write_dictionary
-from compliant_spheres.harness.run import run_step
+from compliant_spheres.openfoam.foam_files import write_dictionary
+from compliant_spheres.openfoam.run import run_step
+from compliant_spheres.scenes.case_files import decompose_par_dict
+from compliant_spheres.scenes.kinds.fluidised_bed.case import prepare_fluidised_bed
 
 SOLVER = "twoPhaseEulerFoam"
 DELTA_T = 2e-4  # s, the example's
@@ -50,7 +50,7 @@ def prepare(case: Path, cells: tuple[int, int], steps: int, ranks: int) -> Path:
 
 
 def solver_command(ranks: int) -> list[str]:
-    """The solver, under mpirun for ranks > 1 (as harness.run does)."""
+    """The solver, under mpirun for ranks > 1 (as openfoam.run does)."""
     if ranks == 1:
         return [SOLVER]
     return ["mpirun", "--allow-run-as-root", "--oversubscribe", "-np", str(ranks), SOLVER, "-parallel"]

@@ -2,7 +2,7 @@
 """Model overhead in the solver: time per twoPhaseEulerFoam step, compliantSpheres vs Debian's kineticTheory.
 
 The same case — Debian's fluidisedBed example (30 x 200 = 6000 cells, Δt = 2e-4 s), prepared by
-compliant_spheres.harness.fluidised_bed — runs with Debian's own `kineticTheory`
+compliant_spheres.scenes.kinds.fluidised_bed — runs with Debian's own `kineticTheory`
 (`equilibrium on`) and with `compliantSpheres` (the full model and each effects subset),
 alternately (stock, full, subsets, stock, full, … for `--repeats` rounds) so that a change of
 machine load hits every variant alike. Reported per variant: the median over the rounds of
@@ -25,9 +25,9 @@ from pathlib import Path
 from solver_log import linear_iterations_per_step, seconds_per_step
 from tqdm import tqdm
 
-from compliant_spheres.harness.fluidised_bed import prepare_fluidised_bed, run_fluidised_bed
 from compliant_spheres.model import Effects
 from compliant_spheres.model.effects import EFFECT_NAMES
+from compliant_spheres.scenes.kinds.fluidised_bed.case import prepare_fluidised_bed, run_fluidised_bed
 
 STOCK = "kineticTheory"
 DELTA_T = 2e-4  # s, the example's

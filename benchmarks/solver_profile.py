@@ -21,8 +21,8 @@ from pathlib import Path
 
 from PyFoam.RunDictionary.ParsedParameterFile import ParsedParameterFile
 
-from compliant_spheres.harness.fluidised_bed import prepare_fluidised_bed
-from compliant_spheres.harness.run import run_step
+from compliant_spheres.openfoam.run import run_step
+from compliant_spheres.scenes.kinds.fluidised_bed.case import prepare_fluidised_bed
 
 DELTA_T = 2e-4  # s, the example's
 CLASSES = {"kineticTheory": "kineticTheoryModel", "compliantSpheres": "compliantSpheresModel"}

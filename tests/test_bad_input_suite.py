@@ -24,9 +24,9 @@ import numpy as np
 import pytest
 from foam_helpers import add_entry, copy_case, run, set_entry
 
-from compliant_spheres.harness.read import read_fields
-from compliant_spheres.harness.scene import scene_from_dict
 from compliant_spheres.model import Closures, CompliantSpheres, Effects, Limiters, Material, SolveControls
+from compliant_spheres.openfoam.read import read_fields
+from compliant_spheres.scenes import scene_from_dict
 
 # keyword edits ("+k": add k after mu; None: remove) -> the message that must name it
 BAD_COEFFICIENTS = {

@@ -15,9 +15,9 @@ import numpy as np
 import pytest
 from fluidfoam import readscalar
 
-from compliant_spheres.harness import folders
-from compliant_spheres.harness.read import FieldError, read_fields, read_internal_field
 from compliant_spheres.harness.sweep import sweep_scenes
+from compliant_spheres.openfoam import folders
+from compliant_spheres.openfoam.read import FieldError, read_fields, read_internal_field
 from compliant_spheres.table import read_rows
 
 COMMAND = [sys.executable, "-m", "compliant_spheres"]

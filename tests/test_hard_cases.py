@@ -12,8 +12,10 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from compliant_spheres.harness.hard_cases import CASES_DIR, HardCaseOutcome, reference_counts, run_hard_case
-from compliant_spheres.harness.scene import load_scene
+from compliant_spheres.harness.hard_cases import HardCaseOutcome, reference_counts, run_hard_case
+from compliant_spheres.scenes import load_scene
+
+HARD_CASES = Path(__file__).resolve().parent / "hard_cases"  # the scenes of issue 5
 
 HOMOGENEOUS = {
     # scene: the counts every time step must show (cells = 20)
@@ -27,7 +29,7 @@ HOMOGENEOUS = {
 
 def run(name: str, tmp_path: Path) -> HardCaseOutcome:
     """Run one scene of tests/hard_cases and assert what every hard case must satisfy."""
-    scene = load_scene(CASES_DIR / f"{name}.toml")
+    scene = load_scene(HARD_CASES / f"{name}.toml")
     outcome = run_hard_case(scene, tmp_path / name)
     assert outcome.end_time_reached, outcome.problems
     assert not outcome.problems, "\n".join(outcome.problems)
@@ -51,7 +53,7 @@ def test_homogeneous_hard_case(name: str, tmp_path: Path, foam_env: dict) -> Non
 
 def test_glass_like_spheres_are_that_stiff(foam_env: dict) -> None:
     """Hard case (1) is κ* ≈ 1e11 (E = 70 GPa, σ = 1 mm, u' = 10/s), not a softened stand-in."""
-    scene = load_scene(CASES_DIR / "glass_jammed_shear.toml")
+    scene = load_scene(HARD_CASES / "glass_jammed_shear.toml")
     assert scene.material.young == 7e10 and scene.flow.shear_rate == pytest.approx(10.0)
     assert 1e11 <= scene.kappa_star <= 3e11
 

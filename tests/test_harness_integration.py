@@ -16,8 +16,9 @@ import numpy as np
 import pytest
 
 from compliant_spheres.harness.pipeline import run_scene
-from compliant_spheres.harness.read import read_fields
-from compliant_spheres.harness.scene import Parallel, scene_from_dict
+from compliant_spheres.openfoam.read import read_fields
+from compliant_spheres.scenes import scene_from_dict
+from compliant_spheres.scenes.schema import Parallel
 
 BASE = {
     "material": {"sigma": 1e-3, "rho_p": 2500.0, "e": 0.7, "mu": 0.5},

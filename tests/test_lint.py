@@ -8,9 +8,9 @@ from pathlib import Path
 
 
 def test_ruff_check_and_format(project_root: Path) -> None:
-    """`ruff check` and `ruff format --check` pass on python/, tests/ and benchmarks/."""
+    """`ruff check` and `ruff format --check` pass on every Python file of the tree."""
     ruff = [sys.executable, "-m", "ruff"]
-    paths = ["python", "tests", "benchmarks"]
+    paths = ["python", "tests", "benchmarks", "tools", "tutorials", "examples"]
     check = subprocess.run([*ruff, "check", *paths], cwd=project_root, capture_output=True, text=True)
     assert check.returncode == 0, check.stdout + check.stderr
     fmt = subprocess.run(

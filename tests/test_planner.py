@@ -1,4 +1,4 @@
-"""The planner (harness/plan.py, `compliant-spheres plan`): validation, errors, minimality, the case."""
+"""The planner (model/planner.py, `compliant-spheres plan`): validation, errors, minimality, the case."""
 
 from __future__ import annotations
 
@@ -13,7 +13,8 @@ import numpy as np
 import pytest
 from PyFoam.RunDictionary.ParsedParameterFile import ParsedParameterFile
 
-from compliant_spheres.harness.plan import (
+from compliant_spheres.model import CompliantSpheres, Effects, Limiters, Material
+from compliant_spheres.model.planner import (
     QUANTITIES,
     PlanSpec,
     admissible_subsets,
@@ -21,9 +22,8 @@ from compliant_spheres.harness.plan import (
     plan_from_table,
     relative_error,
 )
-from compliant_spheres.harness.scene import load_scene, scene_from_dict
-from compliant_spheres.harness.scene_file import scene_to_toml
-from compliant_spheres.model import CompliantSpheres, Effects, Limiters, Material
+from compliant_spheres.scenes import load_scene, scene_from_dict
+from compliant_spheres.scenes.scene_file import scene_to_toml
 
 COMMAND = [sys.executable, "-m", "compliant_spheres"]
 GLASS = Material(sigma=3e-4, rho_p=2500.0, e=0.8, mu=0.3, youngs_modulus=6.3e10)  # tutorials/fluidisedBed

@@ -7,8 +7,8 @@ from pathlib import Path
 
 import pytest
 
-from compliant_spheres.harness.scene import load_scene, scene_from_dict
-from compliant_spheres.harness.scene_file import scene_to_toml
+from compliant_spheres.scenes import load_scene, scene_from_dict
+from compliant_spheres.scenes.scene_file import scene_to_toml
 
 
 def test_tutorial_scene_round_trips(project_root: Path) -> None:

@@ -1,4 +1,4 @@
-"""tutorials/fluidisedBed and harness/fluidised_bed.py: Debian's bed with both particle models, run for real.
+"""tutorials/fluidisedBed and the fluidisedBed kind: Debian's bed with both particle models, run for real.
 
 The tutorial runs 1.5 s on 15 × 100 cells; here both models run 0.3 s on 10 × 60 cells (the same
 scene, shortened), and the tutorial's own checks must pass on that.
@@ -14,10 +14,13 @@ import numpy as np
 import pytest
 from fluidfoam import readscalar
 from PyFoam.RunDictionary.ParsedParameterFile import ParsedParameterFile
+from tutorial_scripts import compare_script
 
-from compliant_spheres.harness import fluidised_bed_tutorial as tutorial
-from compliant_spheres.harness.bed_history import bed_history
-from compliant_spheres.harness.fluidised_bed import example_path, prepare_fluidised_bed
+from compliant_spheres.cli import main
+from compliant_spheres.scenes.kinds.fluidised_bed.case import example_path, prepare_fluidised_bed
+from compliant_spheres.scenes.kinds.fluidised_bed.history import bed_history
+
+tutorial = compare_script("fluidisedBed")
 
 
 def coefficients(case: Path) -> dict:
@@ -88,6 +91,22 @@ def test_committed_cases_are_generated_from_the_scene(tmp_path: Path, project_ro
             assert committed.content == fresh.content, f"{model}/{name}"
     effects = coefficients(copy / "compliantSpheres")["compliantSpheresCoeffs"]["effects"]
     assert list(effects) == ["pairDistribution", "friction", "correlation"]  # the planner's choice
+
+
+def test_generate_writes_the_tutorials_case(tmp_path: Path, project_root: Path) -> None:
+    """One case writer: `generate scene.toml` writes the tutorial's compliantSpheres case, file for file."""
+    tutorial_folder = project_root / "tutorials" / "fluidisedBed"
+    case = tmp_path / "case"
+    assert main(["generate", str(tutorial_folder / "scene.toml"), "--case", str(case)]) == 0
+    written = sorted(path.relative_to(case) for path in case.rglob("*") if path.is_file())
+    committed = sorted(
+        path.relative_to(tutorial_folder / "compliantSpheres")
+        for path in (tutorial_folder / "compliantSpheres").rglob("*")
+        if path.is_file() and "polyMesh" not in path.parts and not path.name.startswith("log.")
+    )
+    assert written == committed and len(written) > 20
+    for name in written:
+        assert (case / name).read_bytes() == (tutorial_folder / "compliantSpheres" / name).read_bytes(), name
 
 
 def test_shortened_tutorial_runs_both_models_and_passes_its_checks(

@@ -15,10 +15,15 @@ import numpy as np
 import pytest
 from foam_helpers import run, set_entry
 
-from compliant_spheres.harness.chute_profile import chute_profile, steady_volume_fraction, stress_ratio
-from compliant_spheres.harness.inclined_chute_tutorial import compare_case, format_comparison
-from compliant_spheres.harness.scene import load_scene, scene_from_dict
+from compliant_spheres.harness.check import check_case
 from compliant_spheres.model import CompliantSpheres, Material
+from compliant_spheres.scenes import load_scene, scene_from_dict
+from compliant_spheres.scenes.kinds.inclined_chute.check import format_comparison
+from compliant_spheres.scenes.kinds.inclined_chute.reference import (
+    chute_profile,
+    steady_volume_fraction,
+    stress_ratio,
+)
 
 THETA = math.atan(0.5)
 SOFT = Material(sigma=5e-4, rho_p=2500.0, e=0.7, mu=0.5, kn=1000.0)  # the tutorial's grains
@@ -162,8 +167,8 @@ def test_shortened_runs_against_the_1d_solution(tmp_path: Path, project_root: Pa
     """With the full gradient the layer holds the 1-D solution; with the default it compacts and slows."""
     tutorial = tmp_path / "inclinedChute"
     shutil.copytree(project_root / "tutorials" / "inclinedChute", tutorial)
-    full = compare_case(run_short(tutorial, "case", foam_env))
-    default = compare_case(run_short(tutorial, "caseDefaultGradient", foam_env))
+    full = check_case(run_short(tutorial, "case", foam_env), latest=True)
+    default = check_case(run_short(tutorial, "caseDefaultGradient", foam_env), latest=True)
     report = format_comparison(full) + "\n" + format_comparison(default)
     assert full.time == pytest.approx(SHORT) and default.time == pytest.approx(SHORT)
     # fullPressureGradient on: phi, p within 1 %, u and T within a few % of their scales (MODEL.md's

@@ -18,14 +18,16 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from compliant_spheres.harness.case import write_case
-from compliant_spheres.harness.hard_cases import CASES_DIR, alpha_max, field_problems, log_counts
-from compliant_spheres.harness.scene import load_scene
-from compliant_spheres.harness.settled_bed import compare_bed
-from compliant_spheres.harness.settling_column import hydrostatic_profile
+from compliant_spheres.harness.check import check_case
+from compliant_spheres.harness.hard_cases import alpha_max, field_problems, log_counts
+from compliant_spheres.harness.pipeline import prepare_case
+from compliant_spheres.scenes import load_scene
+from compliant_spheres.scenes.kinds.settling_column.case import hydrostatic_profile
+
+HARD_CASES = Path(__file__).resolve().parent / "hard_cases"  # the scenes of issue 5
 
 TUTORIAL = Path(__file__).resolve().parent.parent / "tutorials" / "settledBed"
-SHORTENED = CASES_DIR / "settling_column.toml"
+SHORTENED = HARD_CASES / "settling_column.toml"
 
 
 def test_shortened_scene_is_the_tutorials() -> None:
@@ -44,7 +46,7 @@ def test_shortened_scene_is_the_tutorials() -> None:
 
 def test_committed_case_is_the_generated_one(tmp_path: Path) -> None:
     """tutorials/settledBed/case is what `generate scene.toml` writes (no hand edits)."""
-    generated = write_case(load_scene(TUTORIAL / "scene.toml"), tmp_path / "case")
+    generated = prepare_case(load_scene(TUTORIAL / "scene.toml"), tmp_path / "case")
     for path in generated.rglob("*"):
         if path.is_file():
             committed = TUTORIAL / "case" / path.relative_to(generated)
@@ -72,7 +74,7 @@ def test_settled_bed_allrun_shortened(tmp_path: Path, project_root: Path, foam_e
     shutil.copytree(TUTORIAL, tutorial)
     shutil.rmtree(tutorial / "case")
     scene = load_scene(SHORTENED)
-    write_case(scene, tutorial / "case")
+    prepare_case(scene, tutorial / "case")
     env = {**os.environ, "COMPLIANT_SPHERES_DIR": str(project_root)}
     done = subprocess.run(
         ["bash", str(tutorial / "Allrun")], capture_output=True, text=True, env=env, timeout=600
@@ -81,7 +83,7 @@ def test_settled_bed_allrun_shortened(tmp_path: Path, project_root: Path, foam_e
     assert "PASS" in done.stdout and (tutorial / "case" / "settled_bed.png").stat().st_size > 10000
 
     case = tutorial / "case"
-    comparison = compare_bed(case)
+    comparison = check_case(case)
     assert comparison.passed, comparison.table()
     assert comparison.fields.time == "0.3"
     assert comparison.max_phi_error <= 2e-3 and comparison.slope_error <= 0.15

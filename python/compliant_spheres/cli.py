@@ -24,7 +24,6 @@ COMMANDS: tuple[str, ...] = (
     "dem",
     "dem_compare",
     "settled_bed",
-    "hard_cases",
 )
 
 

@@ -11,11 +11,15 @@ def register(commands: argparse._SubParsersAction) -> None:
     parser = commands.add_parser(
         "check",
         help="compare a finished case with the reference (exit 1 above tolerance)",
-        description="Per-quantity max and mean relative error of T, p, s, s/p and U against the reference.",
+        description="The case's scene kind checks it against its reference: homogeneousShear cell by cell "
+        "(T, p, s, s/p, U), settlingColumn against the static elastic bed, shearedBed its plug, "
+        "inclinedChute against the 1-D solution.",
     )
     parser.add_argument("case", type=Path, help="case folder (holds scene.toml)")
     parser.add_argument(
-        "--tolerance", type=float, default=1e-4, help="max relative error allowed (default 1e-4)"
+        "--tolerance",
+        type=float,
+        help="max error allowed (default: the kind's: 1e-4 relative for homogeneousShear)",
     )
     parser.add_argument(
         "--latest",

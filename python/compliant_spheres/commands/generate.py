@@ -29,7 +29,7 @@ def register(commands: argparse._SubParsersAction) -> None:
 def handle(args: argparse.Namespace) -> int:
     """Handle `generate`."""
     from ..harness.pipeline import prepare_case
-    from ..harness.scene import load_scene
+    from ..scenes import load_scene
 
     scene = load_scene(args.scene)
     print(prepare_case(scene, args.case, overwrite=args.overwrite))

@@ -1,4 +1,4 @@
-"""`compliant-spheres plan`: the smallest set of effects a scene needs (harness/plan.py)."""
+"""`compliant-spheres plan`: the smallest set of effects a scene needs (model/planner.py)."""
 
 from __future__ import annotations
 
@@ -34,9 +34,9 @@ def register(commands: argparse._SubParsersAction) -> None:
 
 def handle(args: argparse.Namespace) -> int:
     """Handle `plan`."""
-    from ..harness.plan import format_plan, plan_effects
-    from ..harness.scene import load_scene
     from ..model import Closures, Limiters
+    from ..model.planner import format_plan, plan_effects
+    from ..scenes import load_scene
 
     scene = load_scene(args.scene)
     if scene.plan is None:

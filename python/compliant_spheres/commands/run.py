@@ -44,7 +44,7 @@ def _interrupt(signum: int, frame: object) -> None:
 def handle(args: argparse.Namespace) -> int:
     """Handle `run`."""
     from ..harness.pipeline import run_scene
-    from ..harness.scene import load_scene
+    from ..scenes import load_scene
 
     if args.resume and args.overwrite:
         raise ValueError("--resume and --overwrite exclude each other: carry on, or start afresh")

@@ -21,9 +21,12 @@ def register(commands: argparse._SubParsersAction) -> None:
 
 def handle(args: argparse.Namespace) -> int:
     """Handle `settled-bed`."""
-    from ..harness.settled_bed import compare_bed, plot_bed
+    from ..harness.check import check_case
+    from ..scenes.kinds.settling_column.check import BedComparison, plot_bed
 
-    comparison = compare_bed(args.case)
+    comparison = check_case(args.case, latest=True)
+    if not isinstance(comparison, BedComparison):
+        raise ValueError(f"{args.case}: not a settlingColumn case; admissible: a case of kind settlingColumn")
     print(comparison.table())
     print(f"plot: {plot_bed(comparison, args.plot or args.case / 'settled_bed.png')}")
     return 0 if comparison.passed else 1

@@ -9,7 +9,7 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
-from ..harness.scene_file import _toml_value
+from ..scenes.scene_file import toml_value
 from .point import POINT_FILE, describe, read_results, run_point
 from .scene import DemScene, dem_scene_from_dict
 
@@ -41,7 +41,7 @@ def _to_toml(raw: dict[str, dict[str, Any]]) -> str:
     """TOML text of a two-level table of scalars."""
     lines = []
     for section, table in raw.items():
-        lines += [f"[{section}]", *(f"{key} = {_toml_value(value)}" for key, value in table.items()), ""]
+        lines += [f"[{section}]", *(f"{key} = {toml_value(value)}" for key, value in table.items()), ""]
     return "\n".join(lines)
 
 

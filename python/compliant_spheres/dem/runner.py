@@ -17,7 +17,7 @@ from pathlib import Path
 
 from tqdm import tqdm
 
-from ..harness.run import RunError, tail, terminate
+from ..openfoam.run import RunError, tail, terminate
 
 LAMMPS = "lmp"
 

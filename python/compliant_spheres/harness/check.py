@@ -1,110 +1,13 @@
-"""Compare a finished homogeneous case with the Python reference, quantity by quantity."""
+"""`check`: a finished case against its scene kind's reference (the kind's own check)."""
 
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass
 from pathlib import Path
 
-import numpy as np
-
-from .homogeneous_shear import cell_centres_y
-from .read import CaseFields, latest_time, read_fields
-from .scene import Scene
-from .scene_file import load_case_scene
-
-DEFAULT_TOLERANCE = 1e-4
-CHECKED = ("T", "p", "s", "ratio", "U")
-
-
-@dataclass
-class QuantityError:
-    """Reference value and the max / mean relative error over the cells."""
-
-    quantity: str
-    reference: float
-    max_error: float
-    mean_error: float
-
-
-@dataclass
-class CheckReport:
-    """Per-quantity errors of one case and whether all are within tolerance."""
-
-    case: Path
-    time: str
-    errors: list[QuantityError]
-    tolerance: float
-    regime: str
-
-    @property
-    def passed(self) -> bool:
-        """Every max error within tolerance."""
-        return all(error.max_error <= self.tolerance for error in self.errors)
-
-    def table(self) -> str:
-        """A fixed-width table for the terminal."""
-        lines = [
-            f"{self.case} at t = {self.time} ({self.regime}); tolerance {self.tolerance:g}",
-            f"{'quantity':10s} {'reference':>14s} {'max rel err':>12s} {'mean rel err':>12s}",
-        ]
-        for e in self.errors:
-            lines.append(f"{e.quantity:10s} {e.reference:14.6e} {e.max_error:12.3e} {e.mean_error:12.3e}")
-        lines.append("PASS" if self.passed else "FAIL")
-        return "\n".join(lines)
-
-    def as_dict(self) -> dict[str, float | str]:
-        """Flat record for CSV tables (max errors only)."""
-        record: dict[str, float | str] = {"case": str(self.case), "time": self.time, "regime": self.regime}
-        for e in self.errors:
-            record[f"{e.quantity}_reference"] = e.reference
-            record[f"{e.quantity}_max_error"] = e.max_error
-        return record
-
-
-def _relative(values: np.ndarray, reference: float) -> np.ndarray:
-    """|values/reference − 1| (absolute error where the reference is 0)."""
-    if reference == 0.0:
-        return np.abs(values)
-    return np.abs(values / reference - 1.0)
-
-
-def cfd_quantities(scene: Scene, fields: CaseFields) -> dict[str, np.ndarray]:
-    """T, p, s, s/p and the velocity per cell; s = ρp α ν u' (the model's viscous stress)."""
-    shear_rate = scene.flow.shear_rate
-    shear_stress = scene.material.rho_p * fields.alpha * fields.nut * shear_rate
-    return {
-        "T": fields.T,
-        "p": fields.p,
-        "s": shear_stress,
-        "ratio": shear_stress / fields.p,
-        "U": fields.U[0],
-    }
-
-
-def check_homogeneous_shear(scene: Scene, fields: CaseFields, case: Path, tolerance: float) -> CheckReport:
-    """Every cell against the reference at (φ, u' = U/H, ∇·u = 0); the velocity against U y/H."""
-    reference = scene.reference().evaluate(scene.flow.phi, scene.flow.shear_rate, 0.0)
-    # The CFD model's shear stress is ρp φ ν u' with ν capped at nuMax (MODEL.md): like with like.
-    shear_stress = float(reference.nu) * scene.material.rho_p * scene.flow.phi * scene.flow.shear_rate
-    expected = {
-        "T": float(reference.T),
-        "p": float(reference.p),
-        "s": shear_stress,
-        "ratio": shear_stress / float(reference.p),
-    }
-    quantities = cfd_quantities(scene, fields)
-    errors = []
-    for name in ("T", "p", "s", "ratio"):
-        relative = _relative(quantities[name], expected[name])
-        errors.append(QuantityError(name, expected[name], float(relative.max()), float(relative.mean())))
-    linear = scene.flow.wall_velocity * cell_centres_y(scene) / scene.flow.gap
-    deviation = np.abs(quantities["U"] - linear) / max(scene.flow.wall_velocity, 1e-300)
-    errors.append(
-        QuantityError("U", scene.flow.wall_velocity, float(deviation.max()), float(deviation.mean()))
-    )
-    regime = str(reference.regime) + (", nu capped" if bool(reference.nu_capped) else "")
-    return CheckReport(case, fields.time, errors, tolerance, regime)
+from ..openfoam.read import latest_time, read_fields
+from ..scenes import KindReport, Scene, scene_kind
+from ..scenes.scene_file import load_case_scene
 
 
 def reached_end(scene: Scene, time: str) -> bool:
@@ -112,13 +15,16 @@ def reached_end(scene: Scene, time: str) -> bool:
     return abs(float(time) - scene.numerics.end_time) <= 1e-9 * scene.numerics.end_time + 1e-12
 
 
-def check_case(case: Path, tolerance: float = DEFAULT_TOLERANCE, latest: bool = False) -> CheckReport:
-    """Check a finished case against the reference (its scene is read from CASE/scene.toml); a run
-    that stopped before its end time is refused unless `latest` (check its latest time anyway)."""
+def check_case(case: Path, tolerance: float | None = None, latest: bool = False) -> KindReport:
+    """Check a finished case against its kind's reference (its scene is read from CASE/scene.toml) at
+    the kind's default tolerance unless given; a run that stopped before its end time is refused
+    unless `latest` (check its latest time anyway)."""
     case = Path(case)
     scene = load_case_scene(case)
-    if scene.kind != "homogeneousShear":
-        raise ValueError(f"{case}: scene.kind = {scene.kind!r} has no exact reference to check against")
+    kind = scene_kind(scene.kind)
+    if kind.check is None:
+        raise ValueError(f"{case}: scene.kind = {scene.kind!r} has no reference to check against")
+    tolerance = kind.default_tolerance if tolerance is None else tolerance
     if not (tolerance > 0 and math.isfinite(tolerance)):
         raise ValueError(f"--tolerance = {tolerance!r} is out of range; admissible: a finite number > 0")
     time = latest_time(case)
@@ -128,4 +34,4 @@ def check_case(case: Path, tolerance: float = DEFAULT_TOLERANCE, latest: bool = 
             "its fields are not the result; resume it (run --resume), or add --latest to check t = "
             f"{time} anyway"
         )
-    return check_homogeneous_shear(scene, read_fields(case, time), case, tolerance)
+    return kind.check(case, scene, read_fields(case, time), tolerance)

@@ -3,8 +3,10 @@
 For every case: the fields the model wrote are finite, T ≥ 0, 0 ≤ α ≤ the phase's alphaMax
 (twoPhaseEulerFoam's MULES bound, in the generated phaseProperties), and the per-step log line of the model
 (`compliantSpheres: cells N, jammed N, rcpLimited N, rigidLimited N, nuCapped N, maxIterations N`)
-is read for its counts of limited and capped cells. Homogeneous-shear cases are also checked
-cell by cell against the reference, and their final counts against the reference's counts.
+is read for its counts of limited and capped cells. Every case is checked by its kind's own check
+(homogeneous shear: cell by cell against the reference; a settled column: against the static
+bed; a sheared bed: its plug holds still), and homogeneous-shear cases' final counts against the
+reference's counts. The cases are scene files in a folder (the project's are tests/hard_cases/).
 """
 
 from __future__ import annotations
@@ -15,11 +17,11 @@ from pathlib import Path
 
 import numpy as np
 
-from .case import phase_properties
-from .check import CheckReport
+from ..openfoam.read import CaseFields, read_fields
+from ..scenes import KindReport, Scene, scene_kind
+from ..scenes.case_files import phase_properties
+from .check import check_case
 from .pipeline import run_scene
-from .read import CaseFields, read_fields
-from .scene import Scene
 
 COUNTS_LINE = re.compile(
     r"^compliantSpheres: cells (\d+), jammed (\d+), rcpLimited (\d+), rigidLimited (\d+), "
@@ -27,7 +29,6 @@ COUNTS_LINE = re.compile(
     re.MULTILINE,
 )
 COUNT_NAMES = ("cells", "jammed", "rcpLimited", "rigidLimited", "nuCapped", "maxIterations")
-CASES_DIR = Path(__file__).resolve().parents[3] / "tests" / "hard_cases"
 
 
 @dataclass
@@ -38,7 +39,7 @@ class HardCaseOutcome:
     case: Path
     fields: CaseFields
     counts: list[dict[str, int]]  # one per model evaluation (construction + every time step)
-    check: CheckReport | None
+    check: KindReport | None  # the kind's own check (None: the kind has none)
     problems: list[str] = field(default_factory=list)
     end_time_reached: bool = False
 
@@ -83,15 +84,18 @@ def run_hard_case(scene: Scene, case: Path, progress: bool = False) -> HardCaseO
     outcome = run_scene(scene, case, progress=progress, overwrite=True)  # replaces only a case we marked
     log = (Path(case) / "log.twoPhaseEulerFoam").read_text()
     fields = read_fields(case)
-    result = HardCaseOutcome(scene, Path(case), fields, log_counts(log), outcome.check)
+    check = outcome.check
+    if check is None and scene_kind(scene.kind).check is not None and "\nEnd\n" in log:
+        check = check_case(case, latest=True)
+    result = HardCaseOutcome(scene, Path(case), fields, log_counts(log), check)
     result.end_time_reached = abs(float(fields.time) - scene.numerics.end_time) <= 1e-9 and "\nEnd\n" in log
     result.problems = field_problems(fields, alpha_max(scene))
     if not result.end_time_reached:
         result.problems.append(f"stopped at t = {fields.time}, end time {scene.numerics.end_time}")
     if not result.counts:
         result.problems.append("no counts line in the log")
-    if outcome.check is not None and not outcome.check.passed:
-        result.problems.append("differs from the reference:\n" + outcome.check.table())
+    if check is not None and not check.passed:
+        result.problems.append("differs from the reference:\n" + check.table())
     return result
 
 

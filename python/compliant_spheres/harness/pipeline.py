@@ -13,28 +13,31 @@ from __future__ import annotations
 from dataclasses import dataclass
 from pathlib import Path
 
-from .case import write_case
-from .check import DEFAULT_TOLERANCE, CheckReport, check_case
-from .folders import marked_as
-from .read import cell_count, fields_complete, time_folders
-from .run import RunRecord, run_case
-from .scene import Scene
-from .scene_file import CASE_SCENE, scene_to_toml
+from ..openfoam.folders import claim, marked_as
+from ..openfoam.read import cell_count, fields_complete, time_folders
+from ..openfoam.run import RunRecord, run_case
+from ..scenes import KindReport, Scene, scene_kind
+from ..scenes.scene_file import CASE_SCENE, scene_to_toml, write_case_scene
+from .check import check_case
 
 SOLVER_LOG = "log.twoPhaseEulerFoam"
 
 
 @dataclass
 class SceneOutcome:
-    """The run record and, for homogeneous scenes, the check."""
+    """The run record and, for kinds with an exact check, the check."""
 
     run: RunRecord
-    check: CheckReport | None
+    check: KindReport | None
 
 
 def prepare_case(scene: Scene, case: Path, overwrite: bool = False) -> Path:
-    """Write the case into a new or empty folder, or replace our own case there (overwrite)."""
-    return write_case(scene, case, overwrite=overwrite)
+    """Write the whole case of a scene (its kind's writer, the marker, scene.toml) into a new or empty
+    folder, or replace a case we wrote there (overwrite); any other folder is refused (folders.claim)."""
+    case = claim(Path(case), "case", overwrite=overwrite)
+    scene_kind(scene.kind).write_case(scene, case)
+    write_case_scene(scene, case)
+    return case
 
 
 def resumable(scene: Scene, case: Path) -> bool:
@@ -95,12 +98,13 @@ def run_scene(
     scene: Scene,
     case: Path,
     progress: bool = False,
-    tolerance: float = DEFAULT_TOLERANCE,
+    tolerance: float | None = None,
     resume: bool = False,
     overwrite: bool = False,
 ) -> SceneOutcome:
-    """Generate, run and (where exact) check one scene; with resume, continue an interrupted run;
-    with overwrite, replace a case written earlier (folders.claim)."""
+    """Generate, run and (where the kind's check is exact) check one scene, at the kind's tolerance
+    unless given; with resume, continue an interrupted run; with overwrite, replace a case written
+    earlier (folders.claim)."""
     if resume and resumable(scene, case):
         set_aside_incomplete_times(case)
         keep_solver_log(case)
@@ -108,5 +112,5 @@ def run_scene(
     else:
         prepare_case(scene, case, overwrite=overwrite)
         record = run_case(case, scene.numerics.end_time, scene.parallel.ranks, progress)
-    report = check_case(case, tolerance) if scene.kind == "homogeneousShear" else None
+    report = check_case(case, tolerance) if scene_kind(scene.kind).exact else None
     return SceneOutcome(record, report)

@@ -25,14 +25,15 @@ from pathlib import Path
 from tqdm import tqdm
 
 from ..model import Material
+from ..openfoam.folders import claim, locked
+from ..openfoam.read import read_fields
+from ..openfoam.run import terminate_all
+from ..scenes import Scene
+from ..scenes.kinds.homogeneous_shear.case import CouetteFlow
+from ..scenes.scene_file import scene_to_toml
+from ..scenes.schema import ModelOptions, Numerics
 from .check import check_case
-from .folders import claim, locked
-from .homogeneous_shear import CouetteFlow
 from .pipeline import run_scene
-from .read import read_fields
-from .run import terminate_all
-from .scene import ModelOptions, Numerics, Scene
-from .scene_file import scene_to_toml
 
 DEFAULT_KAPPAS: tuple[float, ...] = (1e1, 1e3, 1e5, 1e7, 1e9, 1e11)
 DEFAULT_PHIS: tuple[float, ...] = (0.50, 0.56, 0.60, 0.62)

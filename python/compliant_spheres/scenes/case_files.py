@@ -1,0 +1,255 @@
+"""The files of a twoPhaseEulerFoam case with the compliantSpheres particle model that kinds share.
+
+Phases, thermophysics, the particle model's `compliantSpheresCoeffs`, controls, schemes and
+solvers (`write_common`); a kind's writer adds its geometry and initial fields
+(kinds/homogeneous_shear/case.py) or, like fluidisedBed, writes a case of its own.
+"""
+
+from __future__ import annotations
+
+from pathlib import Path
+from typing import TYPE_CHECKING, Any
+
+from PyFoam.Basics.DataStructures import DictProxy
+
+from ..model import Effects
+from ..openfoam.foam_files import dimensions, write_dictionary
+
+if TYPE_CHECKING:
+    from .schema import Scene
+
+LIBRARY = '"libcompliantSpheres.so"'
+
+
+def model_coefficients(scene: Scene) -> dict[str, Any]:
+    """The `compliantSpheresCoeffs` dictionary of a scene (keywords of the C++ model)."""
+    m, options = scene.material, scene.model
+    coeffs: dict[str, Any] = {
+        "sigma": m.sigma,
+        "rhoP": m.rho_p,
+        "e": m.e,
+        "mu": m.mu,
+        "beta0": m.beta0,
+        "effects": list(Effects.parse(options.effects).enabled()) or ["none"],
+        "radialDistribution": options.radial,
+        "effectiveRestitution": options.restitution,
+        "rcpGap": options.rcp_gap,
+        "phicGap": options.phic_gap,
+        "nuMax": options.nu_max,
+        "tolerance": options.tolerance,
+        "maxIterations": options.max_iterations,
+    }
+    if m.kn is not None:
+        coeffs["kn"] = m.kn
+    if m.youngs_modulus is not None:
+        coeffs["E"] = m.youngs_modulus
+    if m.phic is not None:
+        coeffs["phic"] = m.phic
+    if options.full_pressure_gradient == "on":  # written only when on: other cases stay as they were
+        coeffs["fullPressureGradient"] = "on"
+    return coeffs
+
+
+def phase_properties(scene: Scene) -> dict[str, Any]:
+    """constant/phaseProperties: particles in air, drag and virtual mass as Debian's fluidisedBed."""
+    return {
+        "phases": ["particles", "air"],
+        "particles": {
+            "diameterModel": "constant",
+            "constantCoeffs": {"d": scene.material.sigma},
+            "alphaMax": 0.65,
+            "residualAlpha": 1e-6,
+        },
+        "air": {"diameterModel": "constant", "constantCoeffs": {"d": 1}, "residualAlpha": 0},
+        "blending": {"default": {"type": "none", "continuousPhase": "air"}},
+        "sigma": ["(particles and air)", 0],
+        "aspectRatio": [],
+        "drag": [
+            "(particles in air)",
+            {"type": "GidaspowErgunWenYu", "residualRe": 1e-3, "swarmCorrection": {"type": "none"}},
+        ],
+        "virtualMass": ["(particles in air)", {"type": "constantCoefficient", "Cvm": 0.5}],
+        "heatTransfer": ["(particles in air)", {"type": "RanzMarshall", "residualAlpha": 1e-3}],
+        "lift": [],
+        "wallLubrication": [],
+        "turbulentDispersion": [],
+        "pMin": 10000,
+    }
+
+
+def thermophysical_properties(
+    density: float | None, viscosity: float, heat_capacity: float, molecular_weight: float = 100.0
+) -> dict[str, Any]:
+    """A phase of constant density (rhoConst) or, with density None, a perfect gas."""
+    equation_of_state = {"rho": density} if density is not None else {}
+    return {
+        "thermoType": {
+            "type": "heRhoThermo",
+            "mixture": "pureMixture",
+            "transport": "const",
+            "thermo": "hConst",
+            "equationOfState": "rhoConst" if density is not None else "perfectGas",
+            "specie": "specie",
+            "energy": "sensibleInternalEnergy",
+        },
+        "mixture": {
+            "specie": {"molWeight": molecular_weight},
+            "equationOfState": equation_of_state,
+            "thermodynamics": {"Cp": heat_capacity, "Hf": 0},
+            "transport": {"mu": viscosity, "Pr": 0.7},
+        },
+    }
+
+
+def control_dict(scene: Scene) -> dict[str, Any]:
+    """system/controlDict: fixed time step, full-precision output, our library loaded."""
+    n = scene.numerics
+    return {
+        "application": "twoPhaseEulerFoam",
+        "libs": [LIBRARY],
+        "startFrom": "latestTime",
+        "startTime": 0,
+        "stopAt": "endTime",
+        "endTime": n.end_time,
+        "deltaT": n.delta_t,
+        "writeControl": "runTime",
+        "writeInterval": n.write_interval or n.end_time,
+        "purgeWrite": 0,
+        "writeFormat": "ascii",
+        "writePrecision": 17,
+        "writeCompression": "off",
+        "timeFormat": "general",
+        "timePrecision": 10,
+        "runTimeModifiable": "off",
+        "adjustTimeStep": "no",
+    }
+
+
+def fv_schemes() -> dict[str, Any]:
+    """system/fvSchemes: second order in space, Euler in time (as Debian's fluidisedBed)."""
+    return {
+        "ddtSchemes": {"default": "Euler"},
+        "gradSchemes": {"default": "Gauss linear"},
+        "divSchemes": DictProxy_from(
+            [
+                ("default", "Gauss linear"),
+                ('"div\\(phi,alpha.*\\)"', "Gauss vanLeer"),
+                ('"div\\(phir,alpha.*\\)"', "Gauss vanLeer"),
+                ('"div\\(alphaRhoPhi.*,U.*\\)"', "Gauss limitedLinearV 1"),
+                ('"div\\(phi.*,U.*\\)"', "Gauss limitedLinearV 1"),
+                ('"div\\(alphaRhoPhi.*,(h|e).*\\)"', "Gauss limitedLinear 1"),
+                ('"div\\(alphaRhoPhi.*,K.*\\)"', "Gauss limitedLinear 1"),
+                ('"div\\(alphaPhi.*,p\\)"', "Gauss limitedLinear 1"),
+            ]
+        ),
+        "laplacianSchemes": {"default": "Gauss linear uncorrected", "bounded": "Gauss linear uncorrected"},
+        "interpolationSchemes": {"default": "linear"},
+        "snGradSchemes": {"default": "uncorrected", "bounded": "uncorrected"},
+    }
+
+
+def DictProxy_from(items: list[tuple[str, Any]]) -> DictProxy:
+    """An ordered dictionary for PyFoam (regex keys are matched in order by OpenFOAM)."""
+    proxy = DictProxy()
+    for key, value in items:
+        proxy[key] = value
+    return proxy
+
+
+def fv_solution(max_iterations: int = 50) -> dict[str, Any]:
+    """system/fvSolution: capped iterations (uniform fields stall at round-off), pRef for the closed box."""
+    smooth = {"solver": "smoothSolver", "smoother": "symGaussSeidel", "relTol": 0, "maxIter": max_iterations}
+    return {
+        "solvers": DictProxy_from(
+            [
+                (
+                    '"alpha.*"',
+                    {
+                        **smooth,
+                        "nAlphaCorr": 1,
+                        "nAlphaSubCycles": 2,
+                        "smoothLimiter": 0.1,
+                        "implicitPhasePressure": "yes",
+                        "tolerance": 1e-10,
+                        "minIter": 1,
+                    },
+                ),
+                (
+                    "p_rgh",
+                    {
+                        "solver": "GAMG",
+                        "smoother": "DIC",
+                        "tolerance": 1e-10,
+                        "relTol": 0,
+                        "maxIter": max_iterations,
+                    },
+                ),
+                (
+                    "p_rghFinal",
+                    {
+                        "solver": "GAMG",
+                        "smoother": "DIC",
+                        "tolerance": 1e-10,
+                        "relTol": 0,
+                        "maxIter": max_iterations,
+                    },
+                ),
+                ('"U.*"', {**smooth, "tolerance": 1e-12, "minIter": 0}),
+                ('"(h|e).*"', {**smooth, "tolerance": 1e-8, "minIter": 1}),
+                ('"(k|epsilon|Theta).*"', {**smooth, "tolerance": 1e-8, "minIter": 1}),
+            ]
+        ),
+        "PIMPLE": {
+            "nOuterCorrectors": 3,
+            "nCorrectors": 1,
+            "nNonOrthogonalCorrectors": 0,
+            "pRefCell": 0,
+            "pRefValue": 1e5,
+        },
+        "relaxationFactors": {"equations": {'".*"': 1}},
+    }
+
+
+def decompose_par_dict(ranks: int) -> dict[str, Any]:
+    """system/decomposeParDict: slabs across the gap (y)."""
+    return {
+        "numberOfSubdomains": ranks,
+        "method": "simple",
+        "coeffs": {"n": f"(1 {ranks} 1)", "delta": 0.001},
+    }
+
+
+def write_common(scene: Scene, case: Path, gravity: tuple[float, float, float]) -> None:
+    """constant/ and system/ files shared by every scene kind."""
+    constant, system = case / "constant", case / "system"
+    write_dictionary(
+        constant / "g",
+        {"dimensions": dimensions(length=1, time=-2), "value": f"({gravity[0]} {gravity[1]} {gravity[2]})"},
+        foam_class="uniformDimensionedVectorField",
+    )
+    write_dictionary(constant / "phaseProperties", phase_properties(scene))
+    write_dictionary(
+        constant / "thermophysicalProperties.particles",
+        thermophysical_properties(scene.material.rho_p, 0.0, 6000.0),
+    )
+    write_dictionary(
+        constant / "thermophysicalProperties.air",
+        thermophysical_properties(None, scene.fluid.mu, 1007.0, scene.fluid.molecular_weight),
+    )
+    write_dictionary(constant / "turbulenceProperties.air", {"simulationType": "laminar"})
+    write_dictionary(
+        constant / "turbulenceProperties.particles",
+        {
+            "simulationType": "RAS",
+            "RAS": {
+                "RASModel": "compliantSpheres",
+                "turbulence": "on",
+                "printCoeffs": "on",
+                "compliantSpheresCoeffs": model_coefficients(scene),
+            },
+        },
+    )
+    write_dictionary(system / "controlDict", control_dict(scene))
+    write_dictionary(system / "fvSchemes", fv_schemes())
+    write_dictionary(system / "fvSolution", fv_solution())
+    write_dictionary(system / "decomposeParDict", decompose_par_dict(scene.parallel.ranks))

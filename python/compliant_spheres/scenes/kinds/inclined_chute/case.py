@@ -1,0 +1,149 @@
+"""The scene kind `inclinedChute`: a layer of particles flowing down a bumpy incline, in air.
+
+x: along the slope, one cell, periodic (cyclic): the flow is fully developed; y: normal to the
+base, `cells_across` cells over `height` (the layer of depth `depth` and air above it); z: one
+cell, empty. Gravity is tilted by θ, g = (g sinθ, −g cosθ, 0), but twoPhaseEulerFoam cannot be
+given that g: it applies gravity through p_rgh = p − ρ gh, and with p_rgh periodic along the
+slope the mixture's down-slope weight is cancelled by the pressure jump the cyclic suppresses
+(a run with the tilted g only decelerates). So constant/g holds the slope-normal part
+(0, −g cosθ, 0) and system/fvOptions gives the particles their down-slope weight α ρp g sinθ
+(uniformAccelerationSource of our library). The air's own down-slope weight (ρg/ρp ~ 5e-4 of
+the particles') is left out: in a periodic domain nothing would hold the air above the layer.
+The base (y = 0) is a no-slip wall for both phases (the "bumpy" base: no slip of the particles);
+the top (y = height) is a slip wall, far enough above the free surface to carry no load.
+
+The layer starts from the 1-D solution of reference.py (uniform φ*, the Bagnold-like
+velocity profile), so a correct solver has to stay there; the air starts with the particles'
+velocity (and the surface velocity above the layer).
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+from pathlib import Path
+from typing import TYPE_CHECKING
+
+import numpy as np
+from PyFoam.Basics.DataStructures import Field
+
+from ....openfoam.foam_files import dimensions, nonuniform_vectors, write_dictionary, write_field
+from ...case_files import write_common
+from .. import periodic_column as column
+from ..periodic_column import ColumnPatches
+from .reference import ChuteProfile, chute_profile
+
+if TYPE_CHECKING:
+    from ...schema import Scene
+
+PATCHES = ColumnPatches(bottom="base", upstream="upstream", downstream="downstream")
+
+
+@dataclass(frozen=True)
+class ChuteFlow:
+    """The [flow] of inclinedChute: slope angle, layer depth, domain height and gravity."""
+
+    theta: float = 26.565  # degrees: tanθ = 0.5
+    depth: float = 0.01  # m, the particle layer
+    height: float = 0.0125  # m, the domain (layer + air)
+    g: float = 9.81  # m/s²
+    characteristic_shear_rate: float = 100.0  # 1/s: for kappa_star in [material] only
+
+    def __post_init__(self) -> None:
+        """The admissible ranges (the model's steady range of θ is checked when the case is written)."""
+        if not 0.0 < self.theta < 90.0:
+            raise ValueError(
+                f"flow.theta = {self.theta!r} is out of range; admissible: 0 < theta < 90 degrees"
+            )
+        if not self.depth > 0.0:
+            raise ValueError(f"flow.depth = {self.depth!r} is out of range; admissible: > 0")
+        if not self.height > self.depth:
+            raise ValueError(
+                f"flow.height = {self.height!r} is out of range; admissible: > depth = {self.depth!r}"
+            )
+        if not self.g > 0.0:
+            raise ValueError(f"flow.g = {self.g!r} is out of range; admissible: > 0")
+        if not self.characteristic_shear_rate > 0.0:
+            raise ValueError(
+                f"flow.characteristic_shear_rate = {self.characteristic_shear_rate!r} is out of range; "
+                "admissible: > 0"
+            )
+
+    @property
+    def shear_rate(self) -> float:
+        """The u' at which kappa_star is given."""
+        return self.characteristic_shear_rate
+
+    @property
+    def radians(self) -> float:
+        """θ in radians."""
+        return math.radians(self.theta)
+
+    def normal_gravity(self) -> tuple[float, float, float]:
+        """The slope-normal part of g (into the base, −y): constant/g."""
+        return (0.0, -self.g * math.cos(self.radians), 0.0)
+
+    def slope_gravity(self) -> tuple[float, float, float]:
+        """The down-slope part of g (+x): the particles' fvOptions source."""
+        return (self.g * math.sin(self.radians), 0.0, 0.0)
+
+
+def reference_profile(scene: Scene, points: int = 401) -> ChuteProfile:
+    """The 1-D solution of the scene's rheology (the theory's model: no CFD limiters)."""
+    return chute_profile(scene.reference(), scene.flow.radians, scene.flow.depth, scene.flow.g, points)
+
+
+def cell_centres_y(scene: Scene) -> np.ndarray:
+    """y of every cell centre (one column)."""
+    return column.cell_centres_y(scene.flow.height, scene.mesh.cells_across, 1)
+
+
+def block_mesh_dict(scene: Scene) -> dict:
+    """system/blockMeshDict: one column of square cells, periodic along x, empty in z."""
+    return column.block_mesh_dict(scene.flow.height, scene.mesh.cells_across, scene.mesh.cells_along, PATCHES)
+
+
+def boundary(walls: dict) -> dict:
+    """A boundaryField: base and top entries, cyclic along the slope, empty front and back."""
+    return column.boundary(PATCHES, walls)
+
+
+def initial_state(scene: Scene, profile: ChuteProfile) -> tuple[np.ndarray, np.ndarray]:
+    """α and u of the 1-D solution at the cell centres (a cell cut by the surface: its share)."""
+    n, height, depth = scene.mesh.cells_across, scene.flow.height, scene.flow.depth
+    faces = np.arange(n + 1) * height / n
+    filled = np.clip((np.minimum(faces[1:], depth) - faces[:-1]) / (height / n), 0.0, 1.0)
+    alpha = filled * profile.phi[0]
+    y = cell_centres_y(scene)
+    u = np.interp(np.minimum(y, depth), profile.y, profile.u)
+    return np.repeat(alpha, scene.mesh.cells_along), np.repeat(u, scene.mesh.cells_along)
+
+
+def write_case(scene: Scene, case: Path) -> None:
+    """blockMeshDict, the 0/ fields from the 1-D solution, fvOptions and the common files."""
+    write_dictionary(case / "system" / "blockMeshDict", block_mesh_dict(scene))
+    alpha, u = initial_state(scene, reference_profile(scene))
+    velocity = nonuniform_vectors([(value, 0.0, 0.0) for value in u])
+    walls = {PATCHES.bottom: {"type": "noSlip"}, PATCHES.top: {"type": "slip"}}
+    zero_gradient = boundary(column.on_walls(PATCHES, {"type": "zeroGradient"}))
+    for phase in ("particles", "air"):
+        write_field(case, f"U.{phase}", "vector", dimensions(length=1, time=-1), velocity, boundary(walls))
+    for name, values in (("alpha.particles", alpha), ("alpha.air", 1.0 - alpha)):
+        field = Field([float(v) for v in values], name="List<scalar>")
+        write_field(case, name, "scalar", dimensions(), field, zero_gradient)
+    column.write_temperatures(case, PATCHES)
+    column.write_pressure_and_model_fields(case, PATCHES)
+    write_dictionary(case / "system" / "fvOptions", fv_options(scene))
+    write_common(scene, case, gravity=scene.flow.normal_gravity())
+
+
+def fv_options(scene: Scene) -> dict:
+    """system/fvOptions: the particles' down-slope weight α ρp g sinθ (see the module docstring)."""
+    ax, ay, az = scene.flow.slope_gravity()
+    return {
+        "slopeGravity": {
+            "type": "uniformAccelerationSource",
+            "fields": ["U.particles"],
+            "acceleration": f"({ax!r} {ay!r} {az!r})",
+        }
+    }

@@ -1,0 +1,92 @@
+"""A packed bed under gravity sheared by its top wall: a sheared layer above an unsheared jammed plug.
+
+x: along the flow, periodic; y: up, across the gap H, the bottom wall at rest, the top wall moving
+at U; gravity −y; z: one cell, empty. The bed starts at rest in the reference's static elastic
+equilibrium (static_bed.integrate_down from its top at the top wall: φ(H) = φc, p_el
+growing with depth as the weight above). At steady state the shear stress s is uniform across the
+gap; the rate-independent yield stress η p_el (MODEL.md "Jammed regime") grows with depth, so below
+the depth where η p_el exceeds s the packing does not yield: u' → 0, ν = s/(ρp φ u') is unbounded
+and capped at ν_max — an unsheared jammed plug under a sheared layer.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+from pathlib import Path
+from typing import TYPE_CHECKING
+
+import numpy as np
+from PyFoam.Basics.DataStructures import Field
+
+from ....openfoam.foam_files import dimensions, nonuniform_vectors, uniform, write_dictionary, write_field
+from ...case_files import write_common
+from .. import periodic_column as column
+from ..couette import PATCHES, block_mesh_dict, boundary, cell_centres_y
+from ..static_bed import integrate_down
+
+if TYPE_CHECKING:
+    from ...schema import Scene
+
+
+@dataclass(frozen=True)
+class ShearedBed:
+    """The [flow] of shearedBed: walls `gap` apart, the top one at `wall_velocity`, gravity `g` down."""
+
+    wall_velocity: float = 0.05  # m/s
+    gap: float = 0.01  # m
+    g: float = 9.81  # m/s²
+
+    def __post_init__(self) -> None:
+        """The admissible ranges."""
+        if not self.wall_velocity >= 0.0:
+            raise ValueError(f"flow.wall_velocity = {self.wall_velocity!r} is out of range; admissible: >= 0")
+        if not self.gap > 0.0:
+            raise ValueError(f"flow.gap = {self.gap!r} is out of range; admissible: > 0")
+        if not self.g > 0.0:
+            raise ValueError(f"flow.g = {self.g!r} is out of range; admissible: > 0")
+
+    @property
+    def shear_rate(self) -> float:
+        """The mean shear rate U/H (what `kappa_star` in [material] refers to)."""
+        return self.wall_velocity / self.gap
+
+
+def static_bed(scene: Scene) -> np.ndarray:
+    """φ per cell of the reference's static bed whose top (φ = φc, p = 0) is the top wall."""
+    return integrate_down(scene, scene.flow.gap, cell_centres_y(scene))[0]
+
+
+def write_case(scene: Scene, case: Path) -> None:
+    """blockMeshDict (the Couette geometry), the 0/ fields (static bed, at rest) and the common files."""
+    write_dictionary(case / "system" / "blockMeshDict", block_mesh_dict(scene))
+    phi = static_bed(scene)
+    walls = {
+        PATCHES.bottom: {"type": "fixedValue", "value": uniform((0, 0, 0))},
+        PATCHES.top: {"type": "fixedValue", "value": uniform((scene.flow.wall_velocity, 0, 0))},
+    }
+    zero_gradient = boundary(column.on_walls(PATCHES, {"type": "zeroGradient"}))
+    at_rest = nonuniform_vectors([(0.0, 0.0, 0.0)] * phi.size)
+    for phase in ("particles", "air"):
+        write_field(case, f"U.{phase}", "vector", dimensions(length=1, time=-1), at_rest, boundary(walls))
+    write_field(case, "alpha.particles", "scalar", dimensions(), _scalars(phi), zero_gradient)
+    write_field(case, "alpha.air", "scalar", dimensions(), _scalars(1 - phi), zero_gradient)
+    column.write_temperatures(case, PATCHES)
+    column.write_pressure_and_model_fields(case, PATCHES)
+    write_common(scene, case, gravity=(0.0, -scene.flow.g, 0.0))
+
+
+def _scalars(values: np.ndarray):
+    """`nonuniform List<scalar> N (...)`."""
+    return Field([float(v) for v in values], name="List<scalar>")
+
+
+def yield_depth(scene: Scene, shear_stress: float) -> float:
+    """Depth below the top wall where the static bed's yield stress η p_el reaches shear_stress."""
+    y = cell_centres_y(scene)
+    phi, p = integrate_down(scene, scene.flow.gap, y)
+    model = scene.reference()
+    out = model.evaluate(phi, 1.0, 0.0)  # η = s/p is independent of u' in simple shear
+    yield_stress = np.asarray(out.ratio) * p
+    order = np.argsort(scene.flow.gap - y)
+    return float(np.interp(shear_stress, yield_stress[order], (scene.flow.gap - y)[order], right=math.inf))

@@ -1,0 +1,62 @@
+"""The reference's static elastic bed under gravity, shared by settlingColumn and shearedBed.
+
+At rest (u' = 0, ∇·u = 0: T = 0) the elastic pressure p_el = (π/8) E (φ − φc) of the contact
+network carries the weight: dp/dy = −(ρp − ρ_air) φ g, solved downwards from a bed top where p = 0.
+The scene's [flow] gives g.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from typing import TYPE_CHECKING
+
+import numpy as np
+
+from .periodic_column import GAS_PRESSURE, GAS_TEMPERATURE
+
+if TYPE_CHECKING:
+    from ..schema import Scene
+
+GAS_CONSTANT = 8314.46  # J/(kmol K)
+
+
+def air_density(scene: Scene) -> float:
+    """ρ_air of the case's perfect gas at 1e5 Pa and 300 K."""
+    return GAS_PRESSURE * scene.fluid.molecular_weight / (GAS_CONSTANT * GAS_TEMPERATURE)
+
+
+@dataclass(frozen=True)
+class HydrostaticBed:
+    """The reference's static bed: φ(y) at the points asked for, and where the bed ends."""
+
+    y: np.ndarray
+    phi: np.ndarray
+    p: np.ndarray
+    bed_top: float
+
+
+def _static_pressure_curve(scene: Scene) -> tuple[np.ndarray, np.ndarray]:
+    """p(φ) of the reference at rest (u' = 0, ∇·u = 0), from φc to 0.7."""
+    model = scene.reference()
+    phi = np.linspace(model.phic, 0.7, 20001)
+    return phi, np.asarray(model.evaluate(phi, 0.0, 0.0).p)
+
+
+def integrate_down(scene: Scene, top: float, y: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """φ(y) and p(y) below a bed top, from dp/dy = −(ρp − ρ_air) φ g, p(top) = 0, p = p_ref(φ)."""
+    phi_curve, p_curve = _static_pressure_curve(scene)
+    weight = (scene.material.rho_p - air_density(scene)) * scene.flow.g
+    steps = 4000
+    depth = np.linspace(top, 0.0, steps + 1)
+    dz = top / steps
+    p = np.zeros_like(depth)
+    phi = np.full_like(depth, phi_curve[0])
+    for i in range(steps):  # Heun's method on dp/dz = weight φ(p), z the depth
+        slope = weight * np.interp(p[i], p_curve, phi_curve)
+        guess = p[i] + slope * dz
+        p[i + 1] = p[i] + 0.5 * dz * (slope + weight * np.interp(guess, p_curve, phi_curve))
+        phi[i + 1] = np.interp(p[i + 1], p_curve, phi_curve)
+    order = np.argsort(depth)
+    phi_y = np.where(y <= top, np.interp(y, depth[order], phi[order]), 0.0)
+    p_y = np.where(y <= top, np.interp(y, depth[order], p[order]), 0.0)
+    return phi_y, p_y

@@ -1,0 +1,222 @@
+"""The scene schema: the sections every scene has, their validation, and the Scene itself.
+
+Every key is known (an unknown one is an error naming it) and every value is checked before any
+case is written. The [flow] section is the scene kind's (scenes/kinds/); load.py puts them together.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, field, fields
+from typing import Any
+
+from ..model import Closures, CompliantSpheres, Limiters, Material, SolveControls
+from ..model.planner import PlanSpec
+
+
+@dataclass(frozen=True)
+class Fluid:
+    """The interstitial gas: air as a perfect gas (1e5 Pa, 300 K: ρ ≈ 1.16 kg/m³).
+
+    A compressible gas is what makes twoPhaseEulerFoam's pressure equation regular in a
+    closed box: its pEqn sets no reference level, the gas's ψ ∂p/∂t term does.
+    """
+
+    mu: float = 1.84e-5  # dynamic viscosity, Pa s
+    molecular_weight: float = 28.9  # kg/kmol
+
+
+@dataclass(frozen=True)
+class Mesh:
+    """Cells across the gap and along the (periodic) flow direction."""
+
+    cells_across: int = 20
+    cells_along: int = 4
+
+
+@dataclass(frozen=True)
+class Numerics:
+    """Time step, end time and output of the run."""
+
+    delta_t: float = 1e-4  # s
+    end_time: float = 0.01  # s
+    write_interval: float | None = None  # s; default: end_time
+
+
+@dataclass(frozen=True)
+class Parallel:
+    """MPI ranks (1: serial)."""
+
+    ranks: int = 1
+
+
+@dataclass(frozen=True)
+class ModelOptions:
+    """Effects, closures, limiters and T-solve controls of the particle model."""
+
+    effects: str = "all"
+    radial: str = "seed"
+    restitution: str = "JenkinsZhang2002"
+    nu_max: float = 1e3
+    rcp_gap: float = 1e-4
+    phic_gap: float = 1e-3
+    tolerance: float = 1e-14
+    max_iterations: int = 100
+    full_pressure_gradient: str = "off"  # "on": the model adds grad(p) - pPrime grad(alpha)
+
+    def __post_init__(self) -> None:
+        """The one switch checked here (the rest by the reference model)."""
+        if self.full_pressure_gradient not in ("on", "off"):
+            raise ValueError(
+                f"model.full_pressure_gradient = {self.full_pressure_gradient!r} is out of range; "
+                "admissible: on, off"
+            )
+
+
+@dataclass(frozen=True)
+class Scene:
+    """Everything a run needs, validated."""
+
+    name: str
+    kind: str
+    material: Material
+    model: ModelOptions = field(default_factory=ModelOptions)
+    flow: Any = None  # the [flow] dataclass of the scene's kind (scenes/kinds/<kind>/)
+    fluid: Fluid = field(default_factory=Fluid)
+    mesh: Mesh = field(default_factory=Mesh)
+    numerics: Numerics = field(default_factory=Numerics)
+    parallel: Parallel = field(default_factory=Parallel)
+    plan: PlanSpec | None = None  # [plan]: expected ranges + tolerance (model/planner.py)
+
+    def reference(self, strict: bool = False) -> CompliantSpheres:
+        """The Python reference model of this scene (CFD mode: rigid spheres limited, ν capped)."""
+        limiters = Limiters(
+            rcp_gap=self.model.rcp_gap,
+            phic_gap=self.model.phic_gap,
+            nu_max=self.model.nu_max,
+            limit_rigid=True,
+            strict=strict,
+        )
+        closures = Closures(self.model.radial, self.model.restitution)
+        controls = SolveControls(self.model.tolerance, self.model.max_iterations)
+        return CompliantSpheres(self.material, self.model.effects, closures, limiters, controls)
+
+    @property
+    def kappa_star(self) -> float | None:
+        """κ* = kn/(ρp σ³ u'²) at the scene's characteristic shear rate (flow.shear_rate)."""
+        if not self.material.has_stiffness:
+            return None
+        m = self.material
+        return m.stiffness / (m.rho_p * m.sigma**3 * self.flow.shear_rate**2)
+
+
+SECTIONS: dict[str, type] = {
+    "model": ModelOptions,
+    "fluid": Fluid,
+    "mesh": Mesh,
+    "numerics": Numerics,
+    "parallel": Parallel,
+}
+MAX_CELLS = 1_000_000  # cells a scene may ask for (memory of this 24 GiB, 2-core machine)
+MAX_STEPS = 10_000_000  # time steps a scene may ask for
+MAX_WRITES = 10_000  # written time folders a scene may ask for
+MATERIAL_KEYS = ("sigma", "rho_p", "e", "mu", "beta0", "kn", "youngs_modulus", "kappa_star", "phic")
+
+
+def typed(section: str, key: str, value: Any, annotation: str) -> Any:
+    """Check a value against a dataclass field's annotation (int, float, str, optional float)."""
+    name = f"{section}.{key}"
+    if annotation == "int":
+        if isinstance(value, bool) or not isinstance(value, int):
+            raise ValueError(f"{name} = {value!r} must be an integer")
+        return value
+    if annotation in ("float", "float | None"):
+        if value is None and annotation == "float | None":
+            return None
+        if isinstance(value, bool) or not isinstance(value, int | float) or not math.isfinite(value):
+            raise ValueError(f"{name} = {value!r} must be a finite number")
+        return float(value)
+    if not isinstance(value, str):
+        raise ValueError(f"{name} = {value!r} must be a string")
+    return value
+
+
+def section(raw: dict[str, Any], name: str, cls: type) -> Any:
+    """Build one section's dataclass, rejecting unknown keys and wrong types (public: [dem] uses it)."""
+    values = raw.get(name, {})
+    if not isinstance(values, dict):
+        raise ValueError(f"[{name}] must be a table")
+    known = {f.name: f for f in fields(cls)}
+    for key in values:
+        if key not in known:
+            raise ValueError(f"unknown key {name}.{key}; known: {', '.join(known)}")
+    checked = {key: typed(name, key, value, str(known[key].type)) for key, value in values.items()}
+    return cls(**checked)
+
+
+def positive(name: str, value: float | None, strictly: bool = True) -> None:
+    """Raise unless value > 0 (or ≥ 0)."""
+    if value is not None and not (value > 0 if strictly else value >= 0):
+        raise ValueError(f"{name} = {value!r} is out of range; admissible: {'> 0' if strictly else '>= 0'}")
+
+
+def check_ranges(fluid: Fluid, mesh: Mesh, numerics: Numerics, parallel: Parallel) -> None:
+    """The fluid and numerical ranges (each kind's [flow] dataclass checks its own)."""
+    positive("fluid.mu", fluid.mu)
+    positive("fluid.molecular_weight", fluid.molecular_weight)
+    if not 2 <= mesh.cells_across <= MAX_CELLS:
+        raise ValueError(
+            f"mesh.cells_across = {mesh.cells_across} is out of range; admissible: 2..{MAX_CELLS}"
+        )
+    if not 1 <= mesh.cells_along <= MAX_CELLS:
+        raise ValueError(f"mesh.cells_along = {mesh.cells_along} is out of range; admissible: 1..{MAX_CELLS}")
+    cells = mesh.cells_across * mesh.cells_along
+    if cells > MAX_CELLS:
+        raise ValueError(
+            f"mesh.cells_across × mesh.cells_along = {cells} is out of range; admissible: <= {MAX_CELLS} "
+            "cells (what twoPhaseEulerFoam holds in this machine's memory, ~3 kB a cell, with room)"
+        )
+    positive("numerics.delta_t", numerics.delta_t)
+    positive("numerics.end_time", numerics.end_time)
+    positive("numerics.write_interval", numerics.write_interval)
+    if numerics.delta_t > numerics.end_time:
+        raise ValueError(f"numerics.delta_t = {numerics.delta_t} is out of range; admissible: <= end_time")
+    steps = numerics.end_time / numerics.delta_t
+    if steps > MAX_STEPS:
+        raise ValueError(
+            f"numerics.delta_t = {numerics.delta_t!r} is out of range: end_time/delta_t = {steps:.3g} steps; "
+            f"admissible: <= {MAX_STEPS:.0e} steps (days of CPU here even on a small mesh)"
+        )
+    writes = numerics.end_time / (numerics.write_interval or numerics.end_time)
+    if writes > MAX_WRITES:
+        raise ValueError(
+            f"numerics.write_interval = {numerics.write_interval!r} is out of range: {writes:.3g} time "
+            f"folders; admissible: <= {MAX_WRITES} written times"
+        )
+    if not 1 <= parallel.ranks <= mesh.cells_across:
+        raise ValueError(f"parallel.ranks = {parallel.ranks} is out of range; admissible: 1..cells_across")
+
+
+def material_from_table(raw: dict[str, Any], shear_rate: float) -> Material:
+    """The [material] table; `kappa_star` is turned into kn at the scene's shear rate."""
+    values = dict(raw.get("material", {}))
+    for key in values:
+        if key not in MATERIAL_KEYS:
+            raise ValueError(f"unknown key material.{key}; known: {', '.join(MATERIAL_KEYS)}")
+    for key, value in values.items():
+        typed("material", key, value, "float")
+    missing = [key for key in ("sigma", "rho_p", "e", "mu") if key not in values]
+    if missing:
+        raise ValueError(f"missing key(s) material.{', material.'.join(missing)}")
+    kappa = values.pop("kappa_star", None)
+    if kappa is not None:
+        if "kn" in values or "youngs_modulus" in values:
+            raise ValueError("material.kappa_star = … replaces kn and youngs_modulus; give only one")
+        positive("material.kappa_star", kappa)
+        if shear_rate <= 0:
+            raise ValueError("material.kappa_star needs flow.wall_velocity > 0")
+        values["kn"] = kappa * values["rho_p"] * values["sigma"] ** 3 * shear_rate**2
+    try:
+        return Material(**{key: float(value) for key, value in values.items()})
+    except ValueError as error:
+        raise ValueError(f"material.{error}") from None
