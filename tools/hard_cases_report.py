@@ -176,8 +176,8 @@ def render(
     lines = [
         "# Hard cases: what was tried, and what came out",
         "",
-        "Issue 5. Regenerate this page with `.venv/bin/compliant-spheres hard-cases` (1.5–5 minutes here:",
-        "it reruns everything below; the same checks run in `./Alltest` through",
+        "Issue 5. Regenerate this page with `.venv/bin/python tools/hard_cases_report.py` (1.5–5 minutes",
+        "here: it reruns everything below; the same checks run in `./Alltest` through",
         "tests/test_stress_matrix.py, tests/test_hard_cases.py, tests/test_tutorial_settled_bed.py and",
         "tests/test_bad_input_suite.py).",
         "",
