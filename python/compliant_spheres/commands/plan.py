@@ -18,7 +18,10 @@ def register(commands: argparse._SubParsersAction) -> None:
             "scene's [plan] ranges of phi, u' (and div u); print, per effect, the max relative error "
             "of p, s, T if it is dropped, whether it is kept and why, and the chosen set. With --case, "
             "write the scene's case with only the kept effects. (A scene with [model] effects = "
-            '"plan" gets the same set whenever it is loaded, e.g. by generate and run.)'
+            '"plan" gets the same set whenever it is loaded, e.g. by generate and run.) With '
+            "pressure = [lo, hi] in [plan], also the softest numerical Young's modulus whose phi, s/p and "
+            "T at equal p and u' stay within the tolerance, and the time step it buys (a scene with "
+            '[model] stiffness = "plan" runs at it).'
         ),
     )
     parser.add_argument("scene", type=Path, help="scene file (TOML) with a [plan] table")
@@ -48,10 +51,13 @@ def handle(args: argparse.Namespace) -> int:
         Closures(options.radial, options.restitution),
         Limiters(rcp_gap=options.rcp_gap, phic_gap=options.phic_gap),
     )
+    stiffness = plan_stiffness(scene, plan.effects)
     if args.json:
-        print(json.dumps(plan_to_json(plan), indent=2))
+        print(json.dumps({**plan_to_json(plan), **stiffness_to_json(stiffness)}, indent=2))
     else:
         print(format_plan(plan))
+        if stiffness is not None:
+            print(stiffness.summary())
     if args.case is not None:
         from ..harness.pipeline import prepare_case
 
@@ -60,6 +66,45 @@ def handle(args: argparse.Namespace) -> int:
             f"case with effects {plan.effects.spelling()}: {prepare_case(planned, args.case, args.overwrite)}"
         )
     return 0
+
+
+def plan_stiffness(scene, effects):
+    """The stiffness choice when [plan] gives a pressure range and the effects need a stiffness."""
+    from ..model import Closures, Limiters
+    from ..model.stiffness import StiffnessPlanner
+
+    if scene.plan.pressure is None or not effects.compliance or not scene.material.has_stiffness:
+        return None
+    options = scene.model
+    material = scene.material
+    if options.material_youngs_modulus is not None:  # stiffness = "plan" resolved at load: from the grains' E
+        material = replace(material, kn=None, youngs_modulus=options.material_youngs_modulus)
+    planner = StiffnessPlanner(
+        material,
+        effects,
+        Closures(options.radial, options.restitution),
+        Limiters(rcp_gap=options.rcp_gap, phic_gap=options.phic_gap),
+        scene.plan.pressure,
+        scene.plan.shear_rate,
+        scene.plan.points,
+    )
+    return planner.choose(scene.plan.tolerance)
+
+
+def stiffness_to_json(choice) -> dict:
+    """The stiffness choice as plain data (nothing without a choice)."""
+    if choice is None:
+        return {}
+    return {
+        "stiffness": {
+            "youngs_modulus": choice.youngs_modulus,
+            "material_youngs_modulus": choice.material_youngs_modulus,
+            "errors": choice.errors,
+            "wave_speed": choice.wave_speed,
+            "crossing_time_per_mm": choice.crossing_time(),
+            "time_step_gain": choice.speedup,
+        }
+    }
 
 
 def plan_to_json(plan) -> dict:

@@ -9,6 +9,8 @@ and T its user accepts:
     div_u = [-1.0, 1.0]       # optional, default [0, 0] (simple shear)
     tolerance = 0.01          # max relative error of p, s and T; or {p = 0.01, s = 0.01, T = 0.05}
     points = 25               # optional: grid points per range (u' log-spaced)
+    pressure = [1.0, 1e3]     # optional [Pa]: what dense regions carry, for `stiffness = "plan"`
+                              # (model/stiffness.py: the softest numerical E within tolerance)
 
 The full model (all five effects, MODEL.md "The effects") is the truth. Every admissible subset
 of effects (contactNetwork only with compliance: 24 of the 32) is evaluated with the Python
@@ -36,7 +38,7 @@ import numpy as np
 from . import EFFECT_NAMES, Closures, CompliantSpheres, Effects, Limiters, Material
 
 QUANTITIES = ("p", "s", "T")
-PLAN_KEYS = ("phi", "shear_rate", "div_u", "tolerance", "points")
+PLAN_KEYS = ("phi", "shear_rate", "div_u", "tolerance", "points", "pressure")
 
 
 @dataclass(frozen=True)
@@ -48,6 +50,7 @@ class PlanSpec:
     div_u: tuple[float, float] = (0.0, 0.0)
     tolerance: dict[str, float] = field(default_factory=lambda: dict.fromkeys(QUANTITIES, 0.01), hash=False)
     points: int = 25
+    pressure: tuple[float, float] | None = None  # Pa; the stiffness planner's range (model/stiffness.py)
 
     def grid(self) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
         """The states (φ, u', ∇·u) the planner evaluates: a tensor grid over the three ranges."""
@@ -64,13 +67,16 @@ class PlanSpec:
         tolerance: Any = self.tolerance
         if len(set(self.tolerance.values())) == 1:
             tolerance = self.tolerance["p"]
-        return {
+        table = {
             "phi": list(self.phi),
             "shear_rate": list(self.shear_rate),
             "div_u": list(self.div_u),
             "tolerance": tolerance,
             "points": self.points,
         }
+        if self.pressure is not None:
+            table["pressure"] = list(self.pressure)
+        return table
 
 
 def _number(name: str, value: Any) -> float:
@@ -128,6 +134,11 @@ def plan_from_table(table: Any) -> PlanSpec:
         div_u=_range("plan.div_u", table.get("div_u", [0.0, 0.0]), -math.inf, math.inf, "lo <= hi"),
         tolerance=_tolerance(table["tolerance"]),
         points=points,
+        pressure=(
+            _range("plan.pressure", table["pressure"], 0.0, math.inf, "0 < lo <= hi", True)
+            if "pressure" in table
+            else None
+        ),
     )
 
 

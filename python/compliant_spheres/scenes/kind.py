@@ -45,3 +45,4 @@ class SceneKind:
     # (φ, u') of the one homogeneous simple-shear state the scene describes (what a DEM can run)
     homogeneous_state: Callable[[Scene], tuple[float, float]] | None = None
     validate: Callable[[Scene], None] | None = None  # checks across sections (ValueError naming the key)
+    cell_size: Callable[[Scene], float] | None = None  # the smallest cell's size [m] (elastic time step)

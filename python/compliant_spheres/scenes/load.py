@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import math
 import tomllib
 from dataclasses import replace
 from pathlib import Path
@@ -9,7 +10,9 @@ from typing import Any
 
 from ..model import Closures, Effects, Limiters
 from ..model.planner import plan_effects, plan_from_table
+from ..model.stiffness import StiffnessPlanner, elastic_wave_speed
 from ..openfoam.folders import check_name
+from .kind import SceneKind
 from .registry import scene_kind
 from .schema import MATERIAL_KEYS, SECTIONS, Scene, check_ranges, material_from_table, section
 
@@ -33,13 +36,15 @@ def scene_from_dict(raw: dict[str, Any], default_name: str = "scene") -> Scene:
     name = check_name(header.get("name", default_name))
     scene = Scene(name=name, kind=kind.name, material=material, plan=plan, **parts)
     try:
-        scene = _resolve_planned_effects(scene)
+        scene = _resolve_planned_stiffness(_resolve_planned_effects(scene))
         Effects.parse(scene.model.effects)
         scene.reference()  # every model rule of MODEL.md, before any case is written
     except ValueError as error:
         key = str(error).split(" ", 1)[0]
         where = "material" if key in (*MATERIAL_KEYS, "epsilon") else "model"
         raise ValueError(f"{where}.{error}") from None
+    scene = _resolve_elastic_time_step(scene, kind)
+    check_ranges(scene.fluid, scene.mesh, scene.numerics, scene.parallel)  # the time step may be smaller now
     if kind.validate is not None:
         kind.validate(scene)
     return scene
@@ -55,6 +60,57 @@ def _resolve_planned_effects(scene: Scene) -> Scene:
     limiters = Limiters(rcp_gap=scene.model.rcp_gap, phic_gap=scene.model.phic_gap)
     chosen = plan_effects(scene.material, scene.plan, closures, limiters).effects
     return replace(scene, model=replace(scene.model, effects=chosen.spelling()))
+
+
+def _resolve_planned_stiffness(scene: Scene) -> Scene:
+    """`[model] stiffness = "plan"`: the softest Young's modulus within the [plan] tolerance at the
+    [plan] pressures and shear rates (model/stiffness.py); the material's own E is kept in
+    model.material_youngs_modulus and the scene runs, and is checked, at the chosen one."""
+    if scene.model.stiffness != "plan":
+        return scene
+    if scene.plan is None or scene.plan.pressure is None:
+        raise ValueError(
+            'model.stiffness = "plan" needs a [plan] table with pressure = [lo, hi] (Pa), shear_rate and '
+            "tolerance"
+        )
+    if not scene.material.has_stiffness:
+        raise ValueError('youngs_modulus = None is out of range for stiffness = "plan"; admissible: > 0')
+    closures = Closures(scene.model.radial, scene.model.restitution)
+    limiters = Limiters(rcp_gap=scene.model.rcp_gap, phic_gap=scene.model.phic_gap)
+    planner = StiffnessPlanner(
+        scene.material,
+        Effects.parse(scene.model.effects),
+        closures,
+        limiters,
+        scene.plan.pressure,
+        scene.plan.shear_rate,
+        scene.plan.points,
+    )
+    chosen = planner.choose(scene.plan.tolerance)
+    material = replace(scene.material, kn=None, youngs_modulus=chosen.youngs_modulus)
+    model = replace(scene.model, stiffness="planned", material_youngs_modulus=scene.material.young)
+    return replace(scene, material=material, model=model)
+
+
+def _resolve_elastic_time_step(scene: Scene, kind: SceneKind) -> Scene:
+    """`[numerics] elastic_courant = C`: delta_t at most C Δx/c, c = ((π/8) E/ρp)^½ (model/stiffness.py)."""
+    courant = scene.numerics.elastic_courant
+    if courant is None:
+        return scene
+    if kind.cell_size is None:
+        raise ValueError(
+            f"numerics.elastic_courant is out of range for scene.kind = {kind.name!r}; admissible: none"
+        )
+    if not scene.material.has_stiffness:
+        raise ValueError(
+            "youngs_modulus = None is out of range for numerics.elastic_courant; admissible: > 0"
+        )
+    crossing = kind.cell_size(scene) / elastic_wave_speed(scene.material.young, scene.material.rho_p)
+    largest = min(scene.numerics.delta_t, courant * crossing)
+    # a whole number of steps per written interval, so that written times and the end time are hit
+    interval = scene.numerics.write_interval or scene.numerics.end_time
+    delta_t = interval / math.ceil(interval / largest * (1 - 1e-12))
+    return replace(scene, numerics=replace(scene.numerics, delta_t=delta_t, elastic_courant=None))
 
 
 def load_scene(path: Path) -> Scene:

@@ -39,6 +39,9 @@ class Numerics:
     """Time step, end time and output of the run."""
 
     delta_t: float = 1e-4  # s
+    # When set, loading caps delta_t at elastic_courant × Δx/c, the time the contact network's
+    # elastic wave c = ((π/8) E/ρp)^½ takes to cross the smallest cell (model/stiffness.py)
+    elastic_courant: float | None = None
     end_time: float = 0.01  # s
     write_interval: float | None = None  # s; default: end_time
 
@@ -48,6 +51,9 @@ class Parallel:
     """MPI ranks (1: serial)."""
 
     ranks: int = 1
+
+
+STIFFNESS_CHOICES = ("material", "plan", "planned")
 
 
 @dataclass(frozen=True)
@@ -63,13 +69,22 @@ class ModelOptions:
     tolerance: float = 1e-14
     max_iterations: int = 100
     full_pressure_gradient: str = "off"  # "on": the model adds grad(p) - pPrime grad(alpha)
+    # "material": run at the material's E; "plan": at the softest E within [plan]'s tolerance
+    # (model/stiffness.py), which loading turns into "planned" with the material's E kept here:
+    stiffness: str = "material"
+    material_youngs_modulus: float | None = None  # Pa, the grains' own E when stiffness is planned
 
     def __post_init__(self) -> None:
-        """The one switch checked here (the rest by the reference model)."""
+        """The switches checked here (the rest by the reference model)."""
         if self.full_pressure_gradient not in ("on", "off"):
             raise ValueError(
                 f"model.full_pressure_gradient = {self.full_pressure_gradient!r} is out of range; "
                 "admissible: on, off"
+            )
+        if self.stiffness not in STIFFNESS_CHOICES:
+            raise ValueError(
+                f"model.stiffness = {self.stiffness!r} is out of range; admissible: "
+                + ", ".join(STIFFNESS_CHOICES)
             )
 
 
@@ -177,6 +192,11 @@ def check_ranges(fluid: Fluid, mesh: Mesh, numerics: Numerics, parallel: Paralle
             "cells (what twoPhaseEulerFoam holds in this machine's memory, ~3 kB a cell, with room)"
         )
     positive("numerics.delta_t", numerics.delta_t)
+    if numerics.elastic_courant is not None and not 0 < numerics.elastic_courant <= 1:
+        raise ValueError(
+            f"numerics.elastic_courant = {numerics.elastic_courant!r} is out of range; "
+            "admissible: 0 < value <= 1"
+        )
     positive("numerics.end_time", numerics.end_time)
     positive("numerics.write_interval", numerics.write_interval)
     if numerics.delta_t > numerics.end_time:

@@ -6,4 +6,11 @@ from ...kind import SceneKind
 from .case import validate, write_case
 from .flow import FluidisedBedFlow
 
-KIND = SceneKind(name="fluidisedBed", flow=FluidisedBedFlow, write_case=write_case, validate=validate)
+KIND = SceneKind(
+    name="fluidisedBed",
+    flow=FluidisedBedFlow,
+    write_case=write_case,
+    validate=validate,
+    # the example's 0.15 m × 1 m column on [mesh] cells
+    cell_size=lambda scene: min(0.15 / scene.mesh.cells_across, 1.0 / scene.mesh.cells_along),
+)

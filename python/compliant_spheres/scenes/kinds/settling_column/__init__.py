@@ -11,4 +11,5 @@ KIND = SceneKind(
     write_case=write_case,
     check=compare_bed,
     default_tolerance=PHI_TOLERANCE,
+    cell_size=lambda scene: scene.flow.height / scene.mesh.cells_across,
 )

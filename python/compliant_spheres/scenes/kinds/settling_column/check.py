@@ -3,7 +3,8 @@
 The comparison the settledBed tutorial and hard case (2) assert: in the bed's interior (below its
 top by `TOP_CELLS` cells) |φ_CFD − φ_ref| ≤ `PHI_TOLERANCE`, the slope dφ/dy over the middle of the
 bed within `SLOPE_TOLERANCE` of the reference's (the elastic physics: dφ/dy = −(ρp − ρ_air) g φ /
-((π/8) E)), the bed top (where φ falls through φc/2) within `TOP_CELLS` cells, the particle
+((π/8) E)) or, for a bed so stiff that φ(y) is nearly flat, a slope error that moves φ across the
+bed by less than the φ tolerance, the bed top (where φ falls through φc/2) within `TOP_CELLS` cells, the particle
 volume conserved.
 """
 
@@ -48,6 +49,13 @@ class BedComparison:
         return abs(self.slope / self.reference_slope - 1.0)
 
     @property
+    def slope_within(self) -> bool:
+        """The slope within SLOPE_TOLERANCE, or its error worth less than the φ tolerance over the bed
+        (a stiff bed's φ(y) is nearly flat: there the slope's relative error is noise)."""
+        drift = abs(self.slope - self.reference_slope) * self.reference.bed_top
+        return self.slope_error <= SLOPE_TOLERANCE or drift <= self.phi_tolerance
+
+    @property
     def cell(self) -> float:
         """The cell height."""
         return self.scene.flow.height / self.scene.mesh.cells_across
@@ -57,7 +65,7 @@ class BedComparison:
         """Every criterion of the module docstring."""
         return (
             self.max_phi_error <= self.phi_tolerance
-            and self.slope_error <= SLOPE_TOLERANCE
+            and self.slope_within
             and abs(self.bed_top - self.reference.bed_top) <= TOP_CELLS * self.cell
             and self.volume_error <= 1e-4
         )
@@ -77,7 +85,8 @@ class BedComparison:
             f"  max |phi - phi_ref| in the bed     {self.max_phi_error:.3e}   "
             f"(tolerance {self.phi_tolerance:g})",
             f"  dphi/dy, middle of the bed        {self.slope:.4g} 1/m vs {self.reference_slope:.4g} 1/m "
-            f"({self.slope_error:.1%}; tolerance {SLOPE_TOLERANCE:.0%})",
+            f"({self.slope_error:.1%}; tolerance {SLOPE_TOLERANCE:.0%}, or a φ drift over the bed "
+            f"within {self.phi_tolerance:g})",
             f"  bed top                           {self.bed_top * 1e3:.2f} mm "
             f"vs {self.reference.bed_top * 1e3:.2f} mm "
             f"(tolerance {TOP_CELLS} cells = {TOP_CELLS * self.cell * 1e3:.2f} mm)",

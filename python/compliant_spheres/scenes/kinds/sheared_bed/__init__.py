@@ -10,4 +10,5 @@ KIND = SceneKind(
     write_case=write_case,
     check=check_plug,
     default_tolerance=TOLERANCE,
+    cell_size=lambda scene: scene.flow.gap / scene.mesh.cells_across,
 )
