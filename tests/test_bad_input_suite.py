@@ -26,7 +26,15 @@ from foam_helpers import add_entry, copy_case, run, set_entry
 
 from compliant_spheres.harness.read import read_fields
 from compliant_spheres.harness.scene import scene_from_dict
-from compliant_spheres.model import Closures, CompliantSpheres, Effects, Limiters, Material, SolveControls
+from compliant_spheres.model import (
+    RADIAL_MODELS,
+    Closures,
+    CompliantSpheres,
+    Effects,
+    Limiters,
+    Material,
+    SolveControls,
+)
 
 # keyword edits ("+k": add k after mu; None: remove) -> the message that must name it
 BAD_COEFFICIENTS = {
@@ -136,7 +144,7 @@ PYTHON_CASES = {
         "0 <= phi < 1",
     ),
     "effect-to-drop": (lambda: Effects.all().without("gravity"), "effect = 'gravity'", "pairDistribution"),
-    "closure-radial": (lambda: Closures(radial=""), "radial = ''", "seed or Torquato"),
+    "closure-radial": (lambda: Closures(radial=""), "radial = ''", " or ".join(RADIAL_MODELS)),
     "stiffness-for-compliance": (
         lambda: CompliantSpheres(Material(1e-3, 2500.0, 0.7, 0.5), Effects.parse("compliance")),
         "kn = None",

@@ -1,7 +1,7 @@
 """The C++ core and the Python reference agree to 1e-10 through their CSV tools.
 
-10,752 random admissible states (both regimes, every valid combination of the five
-effects, both closures of each kind, div(u) zero and of both signs, u' down to 0 and
+Random admissible states (2688 per closure pair; both regimes, every valid combination of the
+five effects, every pair of closures of the two tables, div(u) zero and of both signs, u' down to 0 and
 1e-12) go through `compliant-spheres evaluate` and through compliantSpheresEvaluate
 (built here with g++ from src/); every output must agree to 1e-10 relative, the regimes
 exactly.
@@ -19,13 +19,15 @@ from pathlib import Path
 import numpy as np
 import pytest
 
+from compliant_spheres.model import RADIAL_MODELS, RESTITUTION_MODELS
+
 EFFECT_NAMES = ("pairDistribution", "friction", "correlation", "compliance", "contactNetwork")
 COLUMNS = ["phi", "shear_rate", "div_u", "kn", "rho_p", "sigma", "e", "mu", "beta0", "phic"]
 COLUMNS += ["effects", "radial", "restitution"]
 COMPARED = ["T", "p", "s", "ratio", "L", "collision_frequency", "pPrime"]
 TOLERANCE = 1e-10
 ROWS_PER_MATERIAL = 14
-MATERIALS_PER_COMBINATION = 8  # x 24 valid effect sets x 4 closure pairs x 14 rows = 10,752
+MATERIALS_PER_COMBINATION = 8  # x 24 valid effect sets x closure pairs x 14 rows
 
 
 def effect_spellings() -> list[str]:
@@ -43,8 +45,9 @@ def random_states(seed: int = 20240611) -> list[list[str]]:
     """Rows of the CSV contract: groups of rows share a material; text in full precision."""
     rng = np.random.default_rng(seed)
     rows: list[list[str]] = []
-    closures = [("seed", "JenkinsZhang2002"), ("Torquato", "ChialvoSundaresan2013")]
-    closures += [("Torquato", ""), ("", "ChialvoSundaresan2013")]  # empty = default
+    # Every pair of the two closure tables, and empty cells (= the default) beside the others
+    closures = list(itertools.product(RADIAL_MODELS, RESTITUTION_MODELS))
+    closures += [(RADIAL_MODELS[-1], ""), ("", RESTITUTION_MODELS[-1])]
     for effects, (radial, restitution) in itertools.product(effect_spellings(), closures):
         compliance = effects == "all" or "compliance" in effects
         for _ in range(MATERIALS_PER_COMBINATION):
@@ -150,7 +153,7 @@ def evaluate_with_both_tools(
 
 
 def test_cpp_and_python_agree_on_random_states(project_root: Path, cpp_utility: Path, tmp_path: Path) -> None:
-    """Every output within 1e-10 relative, the regimes equal, for 10,752 random states."""
+    """Every output within 1e-10 relative, the regimes equal, for 2688 random states per closure pair."""
     rows = random_states()
     # A shuffled second half: rows of one material are not always consecutive
     order = np.random.default_rng(7).permutation(len(rows) // 2) + len(rows) // 2

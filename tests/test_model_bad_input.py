@@ -6,6 +6,7 @@ import numpy as np
 import pytest
 
 from compliant_spheres.model import (
+    RADIAL_MODELS,
     Closures,
     CompliantSpheres,
     Effects,
@@ -73,7 +74,9 @@ def test_unknown_effect(spelling: str) -> None:
 
 def test_unknown_closures() -> None:
     """Unknown closure names."""
-    with pytest.raises(ValueError, match=r"radial = 'PercusYevick' .*seed or Torquato"):
+    names = " or ".join(RADIAL_MODELS)  # the valid names, from the closure table
+    assert names.startswith("seed or Torquato")
+    with pytest.raises(ValueError, match=rf"radial = 'PercusYevick' .*{names}$"):
         Closures(radial="PercusYevick")
     with pytest.raises(ValueError, match=r"restitution = 'Walton' .*JenkinsZhang2002"):
         Closures(restitution="Walton")

@@ -29,6 +29,8 @@ from foam_helpers import (
     set_entry,
 )
 
+from compliant_spheres.model import RADIAL_MODELS
+
 CELLS = 20
 WALL_SPEED = 0.2  # m/s, the top wall (tests/cases/couette/0/U.*)
 GAP = 0.02  # m, between the walls
@@ -362,7 +364,7 @@ BAD_COEFFICIENTS = {
     ),
     "unknown-radial-distribution": (
         {"radialDistribution": "CarnahanStarling"},
-        "radialDistribution = 'CarnahanStarling' is out of range; admissible: seed or Torquato",
+        "radialDistribution = 'CarnahanStarling' is out of range; admissible: " + " or ".join(RADIAL_MODELS),
     ),
     "unknown-effective-restitution": (
         {"effectiveRestitution": "Walton"},

@@ -1,7 +1,7 @@
 """The pointwise stress matrix (issue 5): hard states through the Python reference and the C++ core.
 
-The grid (compliant_spheres.stress_matrix): 24 effect sets × 4 closure pairs × 5 e × 4 μ ×
-11 κ* (compliant sets) on φ × u' × ∇·u, both sides of φc, 0.49, 0.64 − rcpGap and 0.64.
+The grid (compliant_spheres.stress_matrix): 24 effect sets × every closure pair of the two tables
+× 5 e × 4 μ × 11 κ* (compliant sets) on φ × u' × ∇·u, both sides of φc, 0.49, 0.64 − rcpGap and 0.64.
 Python pass (every state): no NaN/Inf outside `inadmissible`, T ≥ 0, p ≥ 0, p non-decreasing in φ
 at fixed u', ∇·u and material — except the documented step of Torquato's g0 at φ = 0.49 (its
 constant 5.69162 is 1.2e-6 below the dilute branch there: p falls by ≤ 1.2e-6 relative, measured
@@ -13,6 +13,7 @@ states derived from the C++ outputs equal the Python reference's counts.
 from __future__ import annotations
 
 import csv
+import itertools
 from pathlib import Path
 
 import numpy as np
@@ -27,7 +28,15 @@ from test_cross_cpp_python import (  # the cross test's helpers: the g++ build a
 )
 
 from compliant_spheres import stress_matrix as matrix
-from compliant_spheres.model import Closures, CompliantSpheres, Effects, Limiters, Material
+from compliant_spheres.model import (
+    RADIAL_MODELS,
+    RESTITUTION_MODELS,
+    Closures,
+    CompliantSpheres,
+    Effects,
+    Limiters,
+    Material,
+)
 
 CROSS_STRIDE = 250
 
@@ -44,7 +53,8 @@ def python_summary() -> matrix.MatrixSummary:
 
 def test_matrix_covers_the_issue(python_summary: matrix.MatrixSummary) -> None:
     """Every axis the issue names is on the grid, and every regime and limiter is reached."""
-    assert python_summary.models == (16 * 11 + 8) * 4 * 5 * 4
+    assert matrix.CLOSURES == tuple(itertools.product(RADIAL_MODELS, RESTITUTION_MODELS))
+    assert python_summary.models == (16 * 11 + 8) * len(matrix.CLOSURES) * 5 * 4
     assert python_summary.states == python_summary.models * matrix.states_per_model() > 2e7
     assert min(matrix.PHIS) == 0 and max(matrix.PHIS) == 0.7
     for point in (0.581, 0.587, 0.613, 0.634, 0.49, 0.64 - matrix.RCP_GAP, 0.64):

@@ -1,6 +1,6 @@
 """The pointwise stress matrix of issue 5: a grid of hard states through the Python reference.
 
-Every valid effect set (24) × both closures of each kind (4 pairs) × e × μ × κ* (compliant
+Every valid effect set (24) × every pair of closures of the two tables × e × μ × κ* (compliant
 sets only) defines one model; each model is evaluated on φ × u' × ∇·u. The φ axis holds both
 sides of every φc of the μ axis, of 0.49 (where Torquato's g0 changes branch), of
 0.64 − rcpGap and of 0.64. The same states (a stride of them) go through the C++ core via the
@@ -16,19 +16,23 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from .model import EFFECT_NAMES, Closures, CompliantSpheres, Effects, Limiters, Material
+from .model import (
+    EFFECT_NAMES,
+    RADIAL_MODELS,
+    RESTITUTION_MODELS,
+    Closures,
+    CompliantSpheres,
+    Effects,
+    Limiters,
+    Material,
+)
 
 KAPPA_STARS = tuple(10.0**k for k in range(1, 12))  # 1e1 … 1e11
 RESTITUTIONS = (0.05, 0.1, 0.7, 0.99, 0.999)
 FRICTIONS = (0.0, 0.1, 0.5, 2.0)  # φc(μ) = 0.634, 0.613, 0.587, 0.581
 SHEAR_RATES = (0.0, 1e-12, 1e-6, 1e-2, 1.0, 1e2, 1e4)
 DIVERGENCES = (0.0, 1e-3, 10.0, -1e-3, -10.0)
-CLOSURES = (
-    ("seed", "JenkinsZhang2002"),
-    ("seed", "ChialvoSundaresan2013"),
-    ("Torquato", "JenkinsZhang2002"),
-    ("Torquato", "ChialvoSundaresan2013"),
-)
+CLOSURES = tuple(itertools.product(RADIAL_MODELS, RESTITUTION_MODELS))  # every pair of the tables
 RCP_GAP = 1e-4
 NU_MAX = 1e3  # the OpenFOAM model's default cap, applied in the matrix so capped states are counted
 TORQUATO_BRANCH = 0.49
@@ -162,7 +166,8 @@ def _check_monotone(spec: MatrixModel, p: np.ndarray, admissible: np.ndarray, su
         return
     at_branch = np.zeros_like(falling)
     at_branch[..., np.searchsorted(PHIS, TORQUATO_BRANCH) - 1] = True
-    torquato = falling & at_branch & (spec.radial == "Torquato") & (drop < TORQUATO_STEP)
+    # (any closure: only Torquato's switches branch there, and since MODEL.md's correction none does)
+    torquato = falling & at_branch & (drop < TORQUATO_STEP)
     summary.torquato_steps += int(np.count_nonzero(torquato))
     summary.largest_torquato_step = max(
         summary.largest_torquato_step, float(np.max(drop[torquato], initial=0))

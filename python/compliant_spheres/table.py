@@ -21,6 +21,8 @@ from typing import TextIO
 import numpy as np
 
 from .model import Closures, CompliantSpheres, Effects, Material
+from .model.effective_restitution import DEFAULT_RESTITUTION
+from .model.radial_distribution import DEFAULT_RADIAL
 from .model.rheology import check_state
 
 INPUT_COLUMNS: tuple[str, ...] = (
@@ -81,8 +83,8 @@ def _model_key(row: dict[str, str]) -> tuple:
         _number(row, "beta0", 0.0),
         _number(row, "phic", None),
         (row.get("effects") or "all").strip() or "all",
-        (row.get("radial") or "seed").strip() or "seed",
-        (row.get("restitution") or "JenkinsZhang2002").strip() or "JenkinsZhang2002",
+        (row.get("radial") or "").strip() or DEFAULT_RADIAL,
+        (row.get("restitution") or "").strip() or DEFAULT_RESTITUTION,
     )
 
 

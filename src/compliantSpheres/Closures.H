@@ -1,43 +1,72 @@
 /*---------------------------------------------------------------------------*\
     Closures
-        The selectable closures of MODEL.md "Closures": the radial
-        distribution at contact (seed | Torquato) and the effective
-        restitution (JenkinsZhang2002 | ChialvoSundaresan2013).
+        The selected closure of each family of MODEL.md "Closures" (the
+        tables in closures/): the radial distribution at contact and the
+        effective restitution.  Default-constructed, each is its table's
+        first row; select() looks them up by name (empty: the default), and
+        an unknown name throws InputError listing the table's names.
 \*---------------------------------------------------------------------------*/
 
 #ifndef compliantSpheres_Closures_H
 #define compliantSpheres_Closures_H
 
-#include "EffectiveRestitution.H"
+#include "closures/EffectiveRestitution.H"
+#include "closures/RadialDistribution.H"
 #include "InputError.H"
-#include "RadialDistribution.H"
+
+#include <string>
 
 namespace compliantSpheres
 {
 
 struct Closures
 {
-    RadialDistribution radial = RadialDistribution::seed;
-    EffectiveRestitutionModel restitution =
-        EffectiveRestitutionModel::JenkinsZhang2002;
+    const RadialDistributionClosure* radial = &radialDistributions[0];
+    const EffectiveRestitutionClosure* restitution = &effectiveRestitutions[0];
 
-    //- Reject enum values that name no closure (e.g. from a bad cast)
-    void check() const
+    //- By name; an empty name keeps the family's default
+    static Closures select
+    (
+        const std::string& radialName,
+        const std::string& restitutionName
+    )
     {
-        if (!isRadialDistribution(radial))
+        Closures closures;
+        if (!radialName.empty())
         {
-            throw InputError
+            closures.radial = &selectClosure
             (
-                "radialDistribution", static_cast<double>(radial),
-                "seed or Torquato"
+                radialDistributions, radialDistributionKeyword, radialName
             );
         }
-        if (!isEffectiveRestitutionModel(restitution))
+        if (!restitutionName.empty())
+        {
+            closures.restitution = &selectClosure
+            (
+                effectiveRestitutions, effectiveRestitutionKeyword,
+                restitutionName
+            );
+        }
+        return closures;
+    }
+
+    //- Reject a closure that is not set
+    void check() const
+    {
+        if (!radial || !radial->g0 || !radial->g0Prime)
         {
             throw InputError
             (
-                "effectiveRestitution", static_cast<double>(restitution),
-                "JenkinsZhang2002 or ChialvoSundaresan2013"
+                radialDistributionKeyword, "(none)",
+                closureNames(radialDistributions)
+            );
+        }
+        if (!restitution || !restitution->epsilon)
+        {
+            throw InputError
+            (
+                effectiveRestitutionKeyword, "(none)",
+                closureNames(effectiveRestitutions)
             );
         }
     }

@@ -28,12 +28,10 @@
 #include "CorrelationLength.H"
 #include "CriticalVolumeFraction.H"
 #include "Effects.H"
-#include "EffectiveRestitution.H"
 #include "InputError.H"
 #include "Limiters.H"
 #include "Material.H"
 #include "PairCorrection.H"
-#include "RadialDistribution.H"
 #include "Regime.H"
 #include "Result.H"
 #include "SolveControls.H"
@@ -102,10 +100,7 @@ class Model
         {
             if (!effects.friction) return m.e;                  // effect off: eps = e
             const double epsilon =
-                compliantSpheres::effectiveRestitution
-                (
-                    closures.restitution, m.e, m.mu, m.beta0
-                );
+                closures.restitution->epsilon(m.e, m.mu, m.beta0);
             checkEffectiveRestitution(epsilon, m.e, m.mu, m.beta0);
             return epsilon;
         }
@@ -345,8 +340,8 @@ public:
                 stresses = collisionalStresses
                 (
                     stress_, phi, shearRate, x,
-                    g0(closures_.radial, phiG, phic_),
-                    g0Prime(closures_.radial, phiG, phic_)
+                    closures_.radial->g0(phiG, phic_),
+                    closures_.radial->g0Prime(phiG, phic_)
                 );
             }
             result.p = stresses.p;

@@ -9,13 +9,15 @@
           Constants              fixed numbers (0.49, 0.64, sqrt(pi))
           Effects                the five switches
           Material               the spheres and their admissible ranges
-          RadialDistribution     g0, g0' (seed | Torquato)
-          EffectiveRestitution   eps (JenkinsZhang2002 | ChialvoSundaresan2013)
+          closures/              one table per closure family: name,
+                                 function(s), derivative, source
+            RadialDistribution   g0, g0'
+            EffectiveRestitution eps
           CriticalVolumeFraction phic(mu)
           PairCorrection         J
           CorrelationLength      A, B, F, L
           ContactDuration        tauc, E from kn
-          Closures               the selected closures
+          Closures               the selected closure of each family
           Limiters               rcpGap, phicGap, nuMax, limitRigid
           SolveControls          tolerance, maxIterations
           TemperatureSolve       the local T solve
@@ -31,8 +33,6 @@
 #include "Constants.H"
 #include "Effects.H"
 #include "Material.H"
-#include "RadialDistribution.H"
-#include "EffectiveRestitution.H"
 #include "CriticalVolumeFraction.H"
 #include "PairCorrection.H"
 #include "CorrelationLength.H"

@@ -149,28 +149,28 @@ void testClosureValues()
     );
     // Torquato: continuous at 0.49 (MODEL.md: the dense branch starts at
     // the dilute branch's value 1.51/(2 0.51^3) = 5.6916269...)
+    const RadialDistributionClosure& torquato =
+        selectClosure(radialDistributions, "radialDistribution", "Torquato");
     check
     (
         relativeDifference
         (
-            g0(RadialDistribution::Torquato, 0.49 - 1e-12, 0.587),
-            g0(RadialDistribution::Torquato, 0.49, 0.587)
+            torquato.g0(0.49 - 1e-12, 0.587), torquato.g0(0.49, 0.587)
         ) < 1e-10,
         "Torquato g0 continuous at 0.49"
     );
-    // g0' is the derivative of g0
-    for (RadialDistribution closure : {RadialDistribution::seed, RadialDistribution::Torquato})
+    // g0' is the derivative of g0, for every row of the table
+    for (const RadialDistributionClosure& closure : radialDistributions)
     {
         for (double phi : {0.1, 0.3, 0.45, 0.52, 0.57})
         {
             const double h = 1e-6;
             const double difference =
-                (g0(closure, phi + h, 0.587) - g0(closure, phi - h, 0.587))/(2*h);
+                (closure.g0(phi + h, 0.587) - closure.g0(phi - h, 0.587))/(2*h);
             check
             (
-                relativeDifference(difference, g0Prime(closure, phi, 0.587)) < 1e-7,
-                std::string("g0' of ") + radialDistributionName(closure)
-              + " at phi = " + num(phi)
+                relativeDifference(difference, closure.g0Prime(phi, 0.587)) < 1e-7,
+                std::string("g0' of ") + closure.name + " at phi = " + num(phi)
             );
         }
     }
@@ -240,12 +240,10 @@ void testCheck6()
     };
     for (const Row& row : rows)
     {
-        Closures closures;
-        if (row.alternative)
-        {
-            closures.radial = RadialDistribution::Torquato;
-            closures.restitution = EffectiveRestitutionModel::ChialvoSundaresan2013;
-        }
+        const Closures closures =
+            row.alternative
+          ? Closures::select("Torquato", "ChialvoSundaresan2013")
+          : Closures();
         const Model model(dimensionless(row.kappaStar), Effects::all(), closures);
         const Result r = model.evaluate(row.phi, 1, 0);
         const std::string where =
@@ -348,10 +346,10 @@ void testCheck3()
 
 void testCheck4()
 {
-    for (RadialDistribution closure : {RadialDistribution::seed, RadialDistribution::Torquato})
+    for (const RadialDistributionClosure& closure : radialDistributions)
     {
         Closures closures;
-        closures.radial = closure;
+        closures.radial = &closure;
         for (double kappaStar = 1e1; kappaStar <= 1e11; kappaStar *= 10)
         {
             const Model model(dimensionless(kappaStar), Effects::all(), closures);
@@ -383,7 +381,7 @@ void testCheck4()
                 gapDifference = difference;
             }
             const std::string where =
-                std::string("check 4 (") + radialDistributionName(closure)
+                std::string("check 4 (") + closure.name
               + "): kappa* = " + num(kappaStar);
             check(jammedAtPhic, where + ": phi = phic is jammed");
             check(decreasing, where + ": the jump at phic shrinks with the gap");
@@ -573,7 +571,7 @@ void testCheck5()
 
 void testPressureSlope()
 {
-    for (RadialDistribution closure : {RadialDistribution::seed, RadialDistribution::Torquato})
+    for (const RadialDistributionClosure& closure : radialDistributions)
     for
     (
         const char* spelling :
@@ -585,7 +583,7 @@ void testPressureSlope()
     for (double phi : {0.2, 0.45, 0.52, 0.57, 0.6, 0.62})
     {
         Closures closures;
-        closures.radial = closure;
+        closures.radial = &closure;
         const Effects effects = Effects::parse(spelling);
         const Model model(dimensionless(1e4), effects, closures);
         if (effects.correlation && phi > 0.49) continue;
@@ -600,7 +598,7 @@ void testPressureSlope()
         (
             relativeDifference(r.pPrime, difference) < 1e-6,
             std::string("pPrime = dp/dphi (") + spelling + ", "
-          + radialDistributionName(closure) + ", phi = " + num(phi) + "): "
+          + closure.name + ", phi = " + num(phi) + "): "
           + num(r.pPrime) + " vs " + num(difference)
         );
     }
@@ -703,7 +701,8 @@ void testRobustness()
     {
         const Effects effects = effectsFromBits(bits);
         if (effects.contactNetwork && !effects.compliance) continue;
-        for (int closure = 0; closure < 4; ++closure)
+        for (const RadialDistributionClosure& radial : radialDistributions)
+        for (const EffectiveRestitutionClosure& restitution : effectiveRestitutions)
         for (double kappaStar : kappas)
         for (double e : es)
         for (double mu : mus)
@@ -711,11 +710,8 @@ void testRobustness()
         {
             if (!effects.compliance && kappaStar != kappas[0]) continue;
             Closures closures;
-            closures.radial = closure & 1 ? RadialDistribution::Torquato : RadialDistribution::seed;
-            closures.restitution =
-                closure & 2
-              ? EffectiveRestitutionModel::ChialvoSundaresan2013
-              : EffectiveRestitutionModel::JenkinsZhang2002;
+            closures.radial = &radial;
+            closures.restitution = &restitution;
             Material material = dimensionless(effects.compliance ? kappaStar : 0, e, mu);
             material.beta0 = beta0;
             Limiters limiters;
@@ -814,8 +810,9 @@ void testErrors()
     expectError("phic", [&]{ Model(withMaterial([](Material& m){ m.phic = 0.49; }), all); });
     expectError("effects", [&]{ Effects::parse("friction+elasticity"); });
     expectError("effects", [&]{ Model(good, Effects::parse("contactNetwork")); });
-    expectError("radialDistribution", [&]{ parseRadialDistribution("Carnahan"); });
-    expectError("effectiveRestitution", [&]{ parseEffectiveRestitution("Walton"); });
+    expectError("radialDistribution", [&]{ Closures::select("Carnahan", ""); });
+    expectError("effectiveRestitution", [&]{ Closures::select("", "Walton"); });
+    expectError("radialDistribution", [&]{ Closures none; none.radial = nullptr; none.check(); });
     expectError("epsilon", [&]{ checkEffectiveRestitution(-1.2, 0.05, 3, 1); });
     auto withLimiters = [&](void (*edit)(Limiters&))
     {

@@ -34,10 +34,12 @@ def register(commands: argparse._SubParsersAction) -> None:
     parser.add_argument("--beta0", type=float, default=0.0, help="tangential restitution, -1..1")
     parser.add_argument("--phic", type=float, help="critical volume fraction (default: from mu)")
     parser.add_argument("--effects", default="all", help="all, none or names joined by +")
-    parser.add_argument("--radial", default="seed", choices=RADIAL_MODELS, help="radial distribution")
+    parser.add_argument(
+        "--radial", default=RADIAL_MODELS[0], choices=RADIAL_MODELS, help="radial distribution"
+    )
     parser.add_argument(
         "--restitution",
-        default="JenkinsZhang2002",
+        default=RESTITUTION_MODELS[0],
         choices=RESTITUTION_MODELS,
         help="effective restitution closure",
     )

@@ -1,10 +1,17 @@
-"""Effective restitution ε(e, μ, β0) of frictional spheres (MODEL.md, paper eqs. 33–34)."""
+"""The closure family "effective restitution": ε(e, μ, β0) of frictional spheres (MODEL.md, eqs. 33–34).
+
+RESTITUTION_CLOSURES is the family's table, the only place a closure's name is spelt in Python
+(the C++ twin is src/compliantSpheres/closures/EffectiveRestitution.H); the first entry is the
+default. A new closure is a new entry.
+"""
+
+from __future__ import annotations
 
 import math
+from collections.abc import Callable
+from typing import NamedTuple
 
 from .errors import out_of_range
-
-RESTITUTION_MODELS: tuple[str, ...] = ("JenkinsZhang2002", "ChialvoSundaresan2013")
 
 
 def jenkins_zhang_2002(e: float, mu: float, beta0: float = 0.0) -> float:
@@ -21,24 +28,45 @@ def jenkins_zhang_2002(e: float, mu: float, beta0: float = 0.0) -> float:
     return e - 0.5 * (a1 - a2 * b1 / b2)
 
 
-def chialvo_sundaresan_2013(e: float, mu: float) -> float:
-    """Chialvo & Sundaresan (2013): ε = e − (3/2) μ exp(−3μ)."""
+def chialvo_sundaresan_2013(e: float, mu: float, beta0: float = 0.0) -> float:
+    """Chialvo & Sundaresan (2013): ε = e − (3/2) μ exp(−3μ); β0 does not enter."""
     return e - 1.5 * mu * math.exp(-3.0 * mu)
 
 
+class RestitutionClosure(NamedTuple):
+    """One effective restitution: ε(e, μ, β0) and where it comes from."""
+
+    epsilon: Callable[[float, float, float], float]
+    source: str
+
+
+RESTITUTION_CLOSURES: dict[str, RestitutionClosure] = {
+    "JenkinsZhang2002": RestitutionClosure(
+        jenkins_zhang_2002, "Jenkins & Zhang 2002, Phys. Fluids 14, 1228; limits: paper eqs. 33-34"
+    ),
+    "ChialvoSundaresan2013": RestitutionClosure(
+        chialvo_sundaresan_2013, "Chialvo & Sundaresan 2013, Phys. Fluids 25, 070603"
+    ),
+}
+RESTITUTION_MODELS: tuple[str, ...] = tuple(RESTITUTION_CLOSURES)
+DEFAULT_RESTITUTION = RESTITUTION_MODELS[0]
+
+
+def check_restitution_model(model: str) -> str:
+    """Return model if it is a known closure name."""
+    if model not in RESTITUTION_CLOSURES:
+        raise out_of_range("restitution", model, " or ".join(RESTITUTION_MODELS))
+    return model
+
+
 def effective_restitution(
-    e: float, mu: float, beta0: float, model: str = "JenkinsZhang2002", friction: bool = True
+    e: float, mu: float, beta0: float, model: str = DEFAULT_RESTITUTION, friction: bool = True
 ) -> float:
     """ε used in dissipation, pressure and η; e itself when friction is off."""
-    if model not in RESTITUTION_MODELS:
-        raise out_of_range("restitution", model, " or ".join(RESTITUTION_MODELS))
+    closure = RESTITUTION_CLOSURES[check_restitution_model(model)]
     if not friction:
         return e
-    if model == "JenkinsZhang2002":
-        epsilon = jenkins_zhang_2002(e, mu, beta0)
-    else:
-        epsilon = chialvo_sundaresan_2013(e, mu)
-    return check_effective_restitution(epsilon, e, mu, beta0)
+    return check_effective_restitution(closure.epsilon(e, mu, beta0), e, mu, beta0)
 
 
 def check_effective_restitution(epsilon: float, e: float, mu: float, beta0: float) -> float:

@@ -1,38 +1,82 @@
-"""Radial distribution at contact g0(φ) and its derivative (MODEL.md "Closures")."""
+"""The closure family "radial distribution at contact": g0(φ), dg0/dφ for φ < φc (MODEL.md "Closures").
+
+RADIAL_DISTRIBUTIONS is the family's table, the only place a closure's name is spelt in Python
+(the C++ twin is src/compliantSpheres/closures/RadialDistribution.H); the first entry is the
+default. A new closure is a new entry.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Callable
+from typing import NamedTuple
 
 import numpy as np
 
 from .errors import out_of_range
 
-RADIAL_MODELS: tuple[str, ...] = ("seed", "Torquato")
 FREEZING_POINT = 0.49  # φ where Torquato's form switches to the jamming branch
 # g0 of the dilute branch at φ = 0.49, g_CS(0.49) = 5.6916269… exactly, so that g0 is continuous
 # there (MODEL.md, corrected 2026-12-16; the same expression as the C++ core, term by term)
 TORQUATO_FREEZING_VALUE = (2 - 0.49) / (2 * (1 - 0.49) * (1 - 0.49) * (1 - 0.49))
+SEED_CONTACT_VALUE = 0.85  # paper eq. 7
+
+
+class RadialClosure(NamedTuple):
+    """One radial distribution: g0(φ, φc), its analytic dg0/dφ, and where it comes from."""
+
+    g0: Callable[[np.ndarray, float], np.ndarray]
+    g0_prime: Callable[[np.ndarray, float], np.ndarray]
+    source: str
+
+
+def _carnahan_starling(phi: np.ndarray) -> np.ndarray:
+    """g_CS = (2 − φ)/(2 (1 − φ)³)."""
+    return (2.0 - phi) / (2.0 * (1.0 - phi) ** 3)
+
+
+def _carnahan_starling_prime(phi: np.ndarray) -> np.ndarray:
+    """dg_CS/dφ = (5 − 2φ)/(2 (1 − φ)⁴)."""
+    return (5.0 - 2.0 * phi) / (2.0 * (1.0 - phi) ** 4)
+
+
+def _torquato(phi: np.ndarray, phic: float) -> np.ndarray:
+    """g_CS below 0.49, g_CS(0.49) (φc − 0.49)/(φc − φ) above (Torquato 1995)."""
+    dense = TORQUATO_FREEZING_VALUE * (phic - FREEZING_POINT) / (phic - phi)
+    return np.where(phi < FREEZING_POINT, _carnahan_starling(phi), dense)
+
+
+def _torquato_prime(phi: np.ndarray, phic: float) -> np.ndarray:
+    """dg0/dφ of `_torquato`."""
+    dense = TORQUATO_FREEZING_VALUE * (phic - FREEZING_POINT) / (phic - phi) ** 2
+    return np.where(phi < FREEZING_POINT, _carnahan_starling_prime(phi), dense)
+
+
+RADIAL_DISTRIBUTIONS: dict[str, RadialClosure] = {
+    "seed": RadialClosure(
+        lambda phi, phic: SEED_CONTACT_VALUE / (phic - phi),
+        lambda phi, phic: SEED_CONTACT_VALUE / (phic - phi) ** 2,
+        "Jenkins & Berzi eq. 7 with 0.64 -> phic (section 4)",
+    ),
+    "Torquato": RadialClosure(
+        _torquato, _torquato_prime, "Torquato 1995, Phys. Rev. E 51, 3170 (paper ref. 8)"
+    ),
+}
+RADIAL_MODELS: tuple[str, ...] = tuple(RADIAL_DISTRIBUTIONS)
+DEFAULT_RADIAL = RADIAL_MODELS[0]
 
 
 def check_radial_model(model: str) -> str:
     """Return model if it is a known closure name."""
-    if model not in RADIAL_MODELS:
+    if model not in RADIAL_DISTRIBUTIONS:
         raise out_of_range("radial", model, " or ".join(RADIAL_MODELS))
     return model
 
 
-def radial_distribution(phi: np.ndarray, phic: float, model: str = "seed") -> np.ndarray:
-    """g0(φ) for φ < φc: seed eq. 7 with 0.64 → φc, or Torquato (1995)."""
-    phi = np.asarray(phi, dtype=float)
-    if check_radial_model(model) == "seed":
-        return 0.85 / (phic - phi)
-    dilute = (2.0 - phi) / (2.0 * (1.0 - phi) ** 3)
-    dense = TORQUATO_FREEZING_VALUE * (phic - FREEZING_POINT) / (phic - phi)
-    return np.where(phi < FREEZING_POINT, dilute, dense)
+def radial_distribution(phi: np.ndarray, phic: float, model: str = DEFAULT_RADIAL) -> np.ndarray:
+    """g0(φ) for φ < φc by the named closure."""
+    return RADIAL_DISTRIBUTIONS[check_radial_model(model)].g0(np.asarray(phi, dtype=float), phic)
 
 
-def radial_distribution_prime(phi: np.ndarray, phic: float, model: str = "seed") -> np.ndarray:
+def radial_distribution_prime(phi: np.ndarray, phic: float, model: str = DEFAULT_RADIAL) -> np.ndarray:
     """dg0/dφ of `radial_distribution`, analytic."""
-    phi = np.asarray(phi, dtype=float)
-    if check_radial_model(model) == "seed":
-        return 0.85 / (phic - phi) ** 2
-    dilute = (5.0 - 2.0 * phi) / (2.0 * (1.0 - phi) ** 4)
-    dense = TORQUATO_FREEZING_VALUE * (phic - FREEZING_POINT) / (phic - phi) ** 2
-    return np.where(phi < FREEZING_POINT, dilute, dense)
+    return RADIAL_DISTRIBUTIONS[check_radial_model(model)].g0_prime(np.asarray(phi, dtype=float), phic)

@@ -17,12 +17,17 @@ from .correlation_length import (
     temperature_coefficient,
 )
 from .critical_volume_fraction import critical_volume_fraction
-from .effective_restitution import RESTITUTION_MODELS, effective_restitution
+from .effective_restitution import DEFAULT_RESTITUTION, check_restitution_model, effective_restitution
 from .effects import Effects
 from .errors import out_of_range
 from .material import Material
 from .pair_correction import pair_correction
-from .radial_distribution import check_radial_model, radial_distribution, radial_distribution_prime
+from .radial_distribution import (
+    DEFAULT_RADIAL,
+    check_radial_model,
+    radial_distribution,
+    radial_distribution_prime,
+)
 from .result import Result
 from .stresses import SQRT_PI, StressCoefficients, collisional_stresses, jammed_stresses
 from .temperature_solve import BalanceCoefficients, solve_fluctuation_velocity
@@ -30,16 +35,15 @@ from .temperature_solve import BalanceCoefficients, solve_fluctuation_velocity
 
 @dataclass(frozen=True)
 class Closures:
-    """The selectable closures of MODEL.md."""
+    """The selected closure of each family of MODEL.md (names from the families' tables)."""
 
-    radial: str = "seed"
-    restitution: str = "JenkinsZhang2002"
+    radial: str = DEFAULT_RADIAL
+    restitution: str = DEFAULT_RESTITUTION
 
     def __post_init__(self) -> None:
         """Reject unknown closure names."""
         check_radial_model(self.radial)
-        if self.restitution not in RESTITUTION_MODELS:
-            raise out_of_range("restitution", self.restitution, " or ".join(RESTITUTION_MODELS))
+        check_restitution_model(self.restitution)
 
 
 class CompliantSpheres:

@@ -234,20 +234,24 @@ void Foam::compliantSpheresCoefficients::readEffects()
 
 void Foam::compliantSpheresCoefficients::readClosures()
 {
+    // The names and the default (each table's first row) are the core's
+    // closure tables (src/compliantSpheres/closures); so is the message
+    // that lists the valid names.
     try
     {
-        closures_.radial = ::compliantSpheres::parseRadialDistribution
+        closures_ = ::compliantSpheres::Closures::select
         (
             dict_.getOrDefault<word>
             (
-                "radialDistribution", "seed", keyType::LITERAL
-            )
-        );
-        closures_.restitution = ::compliantSpheres::parseEffectiveRestitution
-        (
+                ::compliantSpheres::radialDistributionKeyword,
+                ::compliantSpheres::radialDistributions[0].name,
+                keyType::LITERAL
+            ),
             dict_.getOrDefault<word>
             (
-                "effectiveRestitution", "JenkinsZhang2002", keyType::LITERAL
+                ::compliantSpheres::effectiveRestitutionKeyword,
+                ::compliantSpheres::effectiveRestitutions[0].name,
+                keyType::LITERAL
             )
         );
     }

@@ -27,8 +27,8 @@ Description
         E                    | Young's modulus [Pa], > 0        | (kn or E)
         phic                 | critical volume fraction         | phic(mu)
         effects              | word list or all/none            | all
-        radialDistribution   | seed | Torquato                  | seed
-        effectiveRestitution | JenkinsZhang2002 | ChialvoSundaresan2013 | JenkinsZhang2002
+        radialDistribution   | a name of its closure table      | first row
+        effectiveRestitution | a name of its closure table      | first row
         rcpGap               | delta below 0.64 for B           | 1e-4
         phicGap              | gap below phic for rigid g0      | 1e-3
         nuMax                | cap on nu [m^2/s]                | 1e3
@@ -36,6 +36,9 @@ Description
         tolerance            | T-solve tolerance                | 1e-14
         maxIterations        | T-solve iteration cap            | 100
     \endtable
+    The closure names are those of the core's tables
+    (src/compliantSpheres/closures; MODEL.md "Closures"); a wrong name is
+    an error listing them.
     kn or E (exactly one) is required when `compliance` is on. `Prt` is
     accepted too (read by OpenFOAM's EddyDiffusivity); any other keyword is
     an error, so that a misspelt optional keyword cannot pass unnoticed.

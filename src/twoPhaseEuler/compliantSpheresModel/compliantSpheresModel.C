@@ -108,16 +108,8 @@ void Foam::RASModels::compliantSpheresModel::readCoefficients()
         << ", beta0 " << material.beta0
         << ", kn " << model_->contactStiffness()
         << ", effects " << model_->effects().str().c_str()
-        << ", radialDistribution "
-        << ::compliantSpheres::radialDistributionName
-           (
-               model_->closures().radial
-           )
-        << ", effectiveRestitution "
-        << ::compliantSpheres::effectiveRestitutionName
-           (
-               model_->closures().restitution
-           )
+        << ", radialDistribution " << model_->closures().radial->name
+        << ", effectiveRestitution " << model_->closures().restitution->name
         << ", fullPressureGradient "
         << (fullPressureGradient_ ? "on" : "off")
         << nl

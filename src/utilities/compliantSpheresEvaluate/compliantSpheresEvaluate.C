@@ -11,9 +11,8 @@ Description
         phi, shear_rate, rho_p, sigma, e, mu          required
         div_u (default 0), kn (needed with compliance), beta0 (default 0),
         phic (default from the model), effects (default all: `all`, `none`
-        or names joined by `+`), radial (seed | Torquato, default seed),
-        restitution (JenkinsZhang2002 | ChialvoSundaresan2013, default
-        JenkinsZhang2002)                            optional, may be empty
+        or names joined by `+`), radial, restitution (names of the core's
+        closure tables, default their first rows)    optional, may be empty
     Output: the input columns as given, then
         T, p, s, ratio, L, regime, collision_frequency, pPrime
     in full double precision (%.17g); `nan` for inadmissible points (rigid
@@ -97,8 +96,8 @@ void printUsage(std::FILE* stream)
         "    effects       all (default), none, or names joined by '+' from\n"
         "                  pairDistribution, friction, correlation, compliance,\n"
         "                  contactNetwork\n"
-        "    radial        seed (default) or Torquato\n"
-        "    restitution   JenkinsZhang2002 (default) or ChialvoSundaresan2013\n"
+        "    radial        %s (the first is the default)\n"
+        "    restitution   %s (the first is the default)\n"
         "Output: the input columns as given, then\n"
         "  %s\n"
         "printed with %%.17g; nan where the point is inadmissible (rigid spheres\n"
@@ -106,7 +105,10 @@ void printUsage(std::FILE* stream)
         "\n"
         "A bad row stops the run with its row number (1-based data row) and the\n"
         "reason; the exit status is then 1 and no output file is written.\n",
-        programName, programName, outputColumns
+        programName, programName,
+        compliantSpheres::closureNames(compliantSpheres::radialDistributions).c_str(),
+        compliantSpheres::closureNames(compliantSpheres::effectiveRestitutions).c_str(),
+        outputColumns
     );
 }
 
@@ -472,18 +474,13 @@ std::string evaluateTable(std::istream& input, long& nRows)
                 material.beta0 = key.beta0;
                 material.kn = key.kn;
                 material.phic = key.phic;
-                Closures closures;
-                if (!key.radial.empty())
-                {
-                    closures.radial = parseRadialDistribution(key.radial);
-                }
-                if (!key.restitution.empty())
-                {
-                    closures.restitution = parseEffectiveRestitution(key.restitution);
-                }
                 model.reset
                 (
-                    new Model(material, Effects::parse(key.effects), closures)
+                    new Model
+                    (
+                        material, Effects::parse(key.effects),
+                        Closures::select(key.radial, key.restitution)
+                    )
                 );
                 previousKey = key;
             }

@@ -1,7 +1,8 @@
 /*---------------------------------------------------------------------------*\
     EffectiveRestitution
-        The effective coefficient of restitution eps(e, mu, beta0) of
-        frictional spheres (MODEL.md "Closures", paper eqs. 33-34):
+        The closure family "effective restitution": eps(e, mu, beta0) of
+        frictional spheres (MODEL.md "Closures", paper eqs. 33-34), one row
+        of effectiveRestitutions per closure:
 
         JenkinsZhang2002 (default; eqs. 33-34 are its limits):
           mu0 = (7/2) mu (1+e)/(1+beta0);  A_t = 1 - (2/pi) atan mu0
@@ -18,8 +19,9 @@
 #ifndef compliantSpheres_EffectiveRestitution_H
 #define compliantSpheres_EffectiveRestitution_H
 
-#include "Constants.H"
-#include "InputError.H"
+#include "ClosureTable.H"
+#include "../Constants.H"
+#include "../InputError.H"
 
 #include <cmath>
 #include <limits>
@@ -28,39 +30,16 @@
 namespace compliantSpheres
 {
 
-enum class EffectiveRestitutionModel { JenkinsZhang2002, ChialvoSundaresan2013 };
-
-inline const char* effectiveRestitutionName(EffectiveRestitutionModel closure)
+//- One effective restitution: name, eps(e, mu, beta0), its source
+struct EffectiveRestitutionClosure
 {
-    return
-        closure == EffectiveRestitutionModel::ChialvoSundaresan2013
-      ? "ChialvoSundaresan2013" : "JenkinsZhang2002";
-}
+    const char* name;
+    double (*epsilon)(double e, double mu, double beta0);
+    const char* source;
+};
 
-//- "JenkinsZhang2002" or "ChialvoSundaresan2013"; anything else throws
-//  InputError("effectiveRestitution")
-inline EffectiveRestitutionModel parseEffectiveRestitution(const std::string& name)
-{
-    if (name == "JenkinsZhang2002")
-    {
-        return EffectiveRestitutionModel::JenkinsZhang2002;
-    }
-    if (name == "ChialvoSundaresan2013")
-    {
-        return EffectiveRestitutionModel::ChialvoSundaresan2013;
-    }
-    throw InputError
-    (
-        "effectiveRestitution", name, "JenkinsZhang2002 or ChialvoSundaresan2013"
-    );
-}
-
-inline bool isEffectiveRestitutionModel(EffectiveRestitutionModel closure)
-{
-    return
-        closure == EffectiveRestitutionModel::JenkinsZhang2002
-     || closure == EffectiveRestitutionModel::ChialvoSundaresan2013;
-}
+//- The keyword that selects it (coefficient reader, core errors)
+const char* const effectiveRestitutionKeyword = "effectiveRestitution";
 
 
 //- Jenkins & Zhang (2002), full form (MODEL.md "Closures").
@@ -94,28 +73,25 @@ inline double jenkinsZhang2002(double e, double mu, double beta0)
 }
 
 
-//- Chialvo & Sundaresan (2013): eps = e - (3/2) mu exp(-3 mu)
-inline double chialvoSundaresan2013(double e, double mu)
+//- Chialvo & Sundaresan (2013): eps = e - (3/2) mu exp(-3 mu); beta0 unused
+inline double chialvoSundaresan2013(double e, double mu, double = 0)
 {
     return e - 1.5*mu*std::exp(-3*mu);
 }
 
 
-//- eps with the friction effect on, by the selected closure
-inline double effectiveRestitution
-(
-    EffectiveRestitutionModel closure,
-    double e,
-    double mu,
-    double beta0
-)
+//- The family; the first row is the default
+const EffectiveRestitutionClosure effectiveRestitutions[] =
 {
-    if (closure == EffectiveRestitutionModel::ChialvoSundaresan2013)
     {
-        return chialvoSundaresan2013(e, mu);
-    }
-    return jenkinsZhang2002(e, mu, beta0);
-}
+        "JenkinsZhang2002", jenkinsZhang2002,
+        "Jenkins & Zhang 2002, Phys. Fluids 14, 1228; limits: paper eqs. 33-34"
+    },
+    {
+        "ChialvoSundaresan2013", chialvoSundaresan2013,
+        "Chialvo & Sundaresan 2013, Phys. Fluids 25, 070603"
+    },
+};
 
 
 //- eps must lie in (-1, 1) (MODEL.md "Closures"); otherwise the inputs are

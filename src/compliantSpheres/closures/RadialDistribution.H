@@ -1,0 +1,98 @@
+/*---------------------------------------------------------------------------*\
+    RadialDistribution
+        The closure family "radial distribution at contact": g0(phi) and its
+        slope g0'(phi) for 0 <= phi < phic (MODEL.md "Closures",
+        docs/model-notes.md "Closure tables").  One row of
+        radialDistributions per closure; a new closure is a new row.
+\*---------------------------------------------------------------------------*/
+
+#ifndef compliantSpheres_RadialDistribution_H
+#define compliantSpheres_RadialDistribution_H
+
+#include "ClosureTable.H"
+#include "../Constants.H"
+
+namespace compliantSpheres
+{
+
+//- One radial distribution: name, g0(phi, phic), dg0/dphi, its source
+struct RadialDistributionClosure
+{
+    const char* name;
+    double (*g0)(double phi, double phic);
+    double (*g0Prime)(double phi, double phic);
+    const char* source;
+};
+
+//- The keyword that selects it (coefficient reader, core errors)
+const char* const radialDistributionKeyword = "radialDistribution";
+
+namespace radialDistribution
+{
+
+//- Paper eq. 7 with 0.64 replaced by phic (section 4): g0 = 0.85/(phic - phi)
+const double seedContactValue = 0.85;
+
+inline double seed(double phi, double phic)
+{
+    return seedContactValue/(phic - phi);
+}
+
+inline double seedPrime(double phi, double phic)
+{
+    const double gap = phic - phi;
+    return seedContactValue/(gap*gap);
+}
+
+
+//- Torquato (1995): Carnahan-Starling g_CS = (2 - phi)/(2 (1 - phi)^3) below
+//  0.49, g_CS(0.49) (phic - 0.49)/(phic - phi) above.  g_CS(0.49) is the
+//  dilute branch's own expression, 5.6916269... exactly, so that g0 is
+//  continuous at 0.49 (MODEL.md, corrected 2026-12-16)
+const double torquatoFreezingValue =
+    (2.0 - 0.49)/(2.0*(1.0 - 0.49)*(1.0 - 0.49)*(1.0 - 0.49));
+
+inline double carnahanStarling(double phi)
+{
+    const double gap = 1 - phi;
+    return (2 - phi)/(2*gap*gap*gap);
+}
+
+inline double carnahanStarlingPrime(double phi)
+{
+    const double gap = 1 - phi;
+    return (5 - 2*phi)/(2*gap*gap*gap*gap);
+}
+
+inline double torquato(double phi, double phic)
+{
+    if (phi < constants::correlationOnset) return carnahanStarling(phi);
+    return torquatoFreezingValue*(phic - constants::correlationOnset)/(phic - phi);
+}
+
+inline double torquatoPrime(double phi, double phic)
+{
+    if (phi < constants::correlationOnset) return carnahanStarlingPrime(phi);
+    const double gap = phic - phi;
+    return torquatoFreezingValue*(phic - constants::correlationOnset)/(gap*gap);
+}
+
+} // End namespace radialDistribution
+
+
+//- The family; the first row is the default
+const RadialDistributionClosure radialDistributions[] =
+{
+    {
+        "seed", radialDistribution::seed, radialDistribution::seedPrime,
+        "Jenkins & Berzi eq. 7 with 0.64 -> phic (section 4)"
+    },
+    {
+        "Torquato", radialDistribution::torquato, radialDistribution::torquatoPrime,
+        "Torquato 1995, Phys. Rev. E 51, 3170 (paper ref. 8)"
+    },
+};
+
+} // End namespace compliantSpheres
+
+#endif
