@@ -7,13 +7,11 @@ import itertools
 import numpy as np
 import pytest
 
-from compliant_spheres.model import Closures, dimensionless_model
+from compliant_spheres.model import RADIAL_MODELS, RESTITUTION_MODELS, Closures, dimensionless_model
 from compliant_spheres.model.correlation_length import correlation_bracket
 from compliant_spheres.model.temperature_solve import solve_fluctuation_velocity
 
-CLOSURES = [
-    Closures(r, e) for r in ("seed", "Torquato") for e in ("JenkinsZhang2002", "ChialvoSundaresan2013")
-]
+CLOSURES = [Closures(r, e) for r, e in itertools.product(RADIAL_MODELS, RESTITUTION_MODELS)]
 
 
 def pressure_at_fixed_temperature(model, phi: np.ndarray, x: np.ndarray, shear: float) -> np.ndarray:
