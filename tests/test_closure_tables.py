@@ -68,3 +68,18 @@ def test_known_values() -> None:
     assert radial_distribution(0.3, PHIC, "seed") == pytest.approx(0.85 / 0.287, rel=1e-15)
     assert radial_distribution(0.0, PHIC, "Torquato") == 1.0
     assert radial_distribution(0.49, PHIC, "Torquato") == pytest.approx(5.6916269, rel=1e-8)
+
+
+def test_chialvo_sundaresan_2013_g0() -> None:
+    """g_CS + 0.58 φ²/(φc − φ)^{3/2}: exactly 1 at φ = 0, g_CS to O(φ²) dilute, a known dense value."""
+    assert radial_distribution(0.0, PHIC, "ChialvoSundaresan2013") == 1.0
+    dilute = radial_distribution(1e-4, PHIC, "ChialvoSundaresan2013")
+    assert dilute == pytest.approx(radial_distribution(1e-4, PHIC, "Torquato"), rel=1e-7)
+    # φ = 0.5, φc = 0.6: g_CS = 1.5/(2·0.125) = 6, dense term 0.58·0.25/0.1^{3/2} = 4.5853026…
+    assert radial_distribution(0.5, 0.6, "ChialvoSundaresan2013") == pytest.approx(
+        6.0 + 0.145 / 0.1**1.5, rel=1e-14
+    )
+    assert 6.0 + 0.145 / 0.1**1.5 == pytest.approx(10.5853026, rel=1e-8)
+    # The dense term diverges as (φc − φ)^{−3/2}: 100 times closer, 1000 times larger
+    far, near = (radial_distribution(PHIC - gap, PHIC, "ChialvoSundaresan2013") for gap in (1e-4, 1e-6))
+    assert near / far == pytest.approx(1e3, rel=1e-3)

@@ -159,6 +159,16 @@ void testClosureValues()
         ) < 1e-10,
         "Torquato g0 continuous at 0.49"
     );
+    // Chialvo & Sundaresan (2013): g_CS + 0.58 phi^2/(phic - phi)^(3/2)
+    const RadialDistributionClosure& chialvo =
+        selectClosure(radialDistributions, "radialDistribution", "ChialvoSundaresan2013");
+    check(chialvo.g0(0, 0.6) == 1, "ChialvoSundaresan2013 g0(0) = 1 (dilute limit)");
+    check
+    (
+        agreesTo(chialvo.g0(0.5, 0.6), 10.5853026, 9),
+        "ChialvoSundaresan2013 g0(0.5; phic 0.6) = 6 + 0.145/0.1^1.5 = 10.5853026, got "
+      + num(chialvo.g0(0.5, 0.6))
+    );
     // g0' is the derivative of g0, for every row of the table
     for (const RadialDistributionClosure& closure : radialDistributions)
     {

@@ -19,6 +19,7 @@ FREEZING_POINT = 0.49  # φ where Torquato's form switches to the jamming branch
 # there (MODEL.md, corrected 2026-12-16; the same expression as the C++ core, term by term)
 TORQUATO_FREEZING_VALUE = (2 - 0.49) / (2 * (1 - 0.49) * (1 - 0.49) * (1 - 0.49))
 SEED_CONTACT_VALUE = 0.85  # paper eq. 7
+CHIALVO_SUNDARESAN_DENSE = 0.58  # c of the dense term c φ²/(φc − φ)^{3/2} (Chialvo & Sundaresan 2013)
 
 
 class RadialClosure(NamedTuple):
@@ -51,6 +52,17 @@ def _torquato_prime(phi: np.ndarray, phic: float) -> np.ndarray:
     return np.where(phi < FREEZING_POINT, _carnahan_starling_prime(phi), dense)
 
 
+def _chialvo_sundaresan(phi: np.ndarray, phic: float) -> np.ndarray:
+    """g_CS + c φ²/(φc − φ)^{3/2}: dilute like g_CS, diverging as (φc − φ)^{−3/2} (CS2013)."""
+    return _carnahan_starling(phi) + CHIALVO_SUNDARESAN_DENSE * phi**2 / (phic - phi) ** 1.5
+
+
+def _chialvo_sundaresan_prime(phi: np.ndarray, phic: float) -> np.ndarray:
+    """dg0/dφ of `_chialvo_sundaresan`: the dense term gives c φ (2(φc − φ) + (3/2)φ)/(φc − φ)^{5/2}."""
+    gap = phic - phi
+    return _carnahan_starling_prime(phi) + CHIALVO_SUNDARESAN_DENSE * phi * (2.0 * gap + 1.5 * phi) / gap**2.5
+
+
 RADIAL_DISTRIBUTIONS: dict[str, RadialClosure] = {
     "seed": RadialClosure(
         lambda phi, phic: SEED_CONTACT_VALUE / (phic - phi),
@@ -59,6 +71,9 @@ RADIAL_DISTRIBUTIONS: dict[str, RadialClosure] = {
     ),
     "Torquato": RadialClosure(
         _torquato, _torquato_prime, "Torquato 1995, Phys. Rev. E 51, 3170 (paper ref. 8)"
+    ),
+    "ChialvoSundaresan2013": RadialClosure(
+        _chialvo_sundaresan, _chialvo_sundaresan_prime, "Chialvo & Sundaresan 2013, Phys. Fluids 25, 070603"
     ),
 }
 RADIAL_MODELS: tuple[str, ...] = tuple(RADIAL_DISTRIBUTIONS)

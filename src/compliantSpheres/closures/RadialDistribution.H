@@ -12,6 +12,8 @@
 #include "ClosureTable.H"
 #include "../Constants.H"
 
+#include <cmath>
+
 namespace compliantSpheres
 {
 
@@ -77,6 +79,31 @@ inline double torquatoPrime(double phi, double phic)
     return torquatoFreezingValue*(phic - constants::correlationOnset)/(gap*gap);
 }
 
+
+//- Chialvo & Sundaresan (2013), their g0: g_CS plus a dense term that
+//  diverges as (phic - phi)^(-3/2),
+//      g0 = (2 - phi)/(2 (1 - phi)^3) + c phi^2/(phic - phi)^(3/2),  c = 0.58
+//  (docs/model-notes.md "Closure tables" on the source of this form)
+const double chialvoSundaresanDenseCoefficient = 0.58;
+
+inline double chialvoSundaresan2013(double phi, double phic)
+{
+    const double gap = phic - phi;
+    return
+        carnahanStarling(phi)
+      + chialvoSundaresanDenseCoefficient*phi*phi/(gap*std::sqrt(gap));
+}
+
+//- d/dphi [c phi^2 gap^(-3/2)] = c phi gap^(-5/2) (2 gap + (3/2) phi)
+inline double chialvoSundaresan2013Prime(double phi, double phic)
+{
+    const double gap = phic - phi;
+    return
+        carnahanStarlingPrime(phi)
+      + chialvoSundaresanDenseCoefficient*phi*(2*gap + 1.5*phi)
+       /(gap*gap*std::sqrt(gap));
+}
+
 } // End namespace radialDistribution
 
 
@@ -90,6 +117,12 @@ const RadialDistributionClosure radialDistributions[] =
     {
         "Torquato", radialDistribution::torquato, radialDistribution::torquatoPrime,
         "Torquato 1995, Phys. Rev. E 51, 3170 (paper ref. 8)"
+    },
+    {
+        "ChialvoSundaresan2013",
+        radialDistribution::chialvoSundaresan2013,
+        radialDistribution::chialvoSundaresan2013Prime,
+        "Chialvo & Sundaresan 2013, Phys. Fluids 25, 070603"
     },
 };
 
