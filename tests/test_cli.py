@@ -104,6 +104,7 @@ def test_evaluate_table_round_trip(tmp_path: Path) -> None:
         "regime",
         "collision_frequency",
         "pPrime",
+        "Gamma",  # appended: the columns before it keep their order
     ]
     for row, (p, s, regime) in zip(rows, EXPECTED, strict=True):
         assert row["regime"] == regime

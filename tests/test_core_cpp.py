@@ -18,7 +18,7 @@ import pytest
 
 CXXFLAGS = ["-std=c++11", "-O2", "-Wall", "-Wextra", "-Werror", "-Wold-style-cast"]
 INPUT_HEADER = ["phi", "shear_rate", "kn", "rho_p", "sigma", "e", "mu", "effects", "radial", "restitution"]
-OUTPUT_COLUMNS = ["T", "p", "s", "ratio", "L", "regime", "collision_frequency", "pPrime"]
+OUTPUT_COLUMNS = ["T", "p", "s", "ratio", "L", "regime", "collision_frequency", "pPrime", "Gamma"]
 RIGID = "pairDistribution+friction+correlation"
 
 # MODEL.md check 6 (e = 0.7, mu = 0.5, beta0 = 0; rho_p = sigma = u' = 1, so kn = kappa*):

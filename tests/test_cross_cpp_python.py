@@ -3,29 +3,28 @@
 Random admissible states (2688 per closure pair; both regimes, every valid combination of the
 five effects, every pair of closures of the two tables, div(u) zero and of both signs, u' down to 0 and
 1e-12) go through `compliant-spheres evaluate` and through compliantSpheresEvaluate
-(built here with g++ from src/); every output must agree to 1e-10 relative, the regimes
-exactly.
+(built here with g++ from src/); every output (Γ included) must agree to 1e-10 relative, the
+regimes exactly (tests/cross_helpers.py: the one comparison and its tolerance).
 """
 
 from __future__ import annotations
 
-import csv
 import itertools
-import math
-import shutil
-import subprocess
 from pathlib import Path
 
 import numpy as np
-import pytest
+from cross_helpers import (
+    assert_rows_agree,
+    cpp_utility,  # noqa: F401  (a fixture)
+    evaluate_with_both_tools,
+    write_states,
+)
 
 from compliant_spheres.model import RADIAL_MODELS, RESTITUTION_MODELS
 
 EFFECT_NAMES = ("pairDistribution", "friction", "correlation", "compliance", "contactNetwork")
 COLUMNS = ["phi", "shear_rate", "div_u", "kn", "rho_p", "sigma", "e", "mu", "beta0", "phic"]
 COLUMNS += ["effects", "radial", "restitution"]
-COMPARED = ["T", "p", "s", "ratio", "L", "collision_frequency", "pPrime"]
-TOLERANCE = 1e-10
 ROWS_PER_MATERIAL = 14
 MATERIALS_PER_COMBINATION = 8  # x 24 valid effect sets x closure pairs x 14 rows
 
@@ -86,99 +85,24 @@ def random_states(seed: int = 20240611) -> list[list[str]]:
     return rows
 
 
-def relative_difference(a: float, b: float) -> float:
-    """|a − b| / max(|a|, |b|); 0 when equal (including both NaN or both infinite)."""
-    if a == b or (math.isnan(a) and math.isnan(b)):
-        return 0.0
-    return abs(a - b) / max(abs(a), abs(b))
-
-
-@pytest.fixture(scope="module")
-def cpp_utility(project_root: Path, tmp_path_factory: pytest.TempPathFactory) -> Path:
-    """compliantSpheresEvaluate built with plain g++ from the core headers."""
-    target = tmp_path_factory.mktemp("cross") / "compliantSpheresEvaluate"
-    source = project_root / "src" / "utilities" / "compliantSpheresEvaluate" / "compliantSpheresEvaluate.C"
-    include = project_root / "src" / "compliantSpheres"
-    built = subprocess.run(
-        [
-            "g++",
-            "-std=c++11",
-            "-O2",
-            "-Wall",
-            "-Wextra",
-            "-Werror",
-            f"-I{include}",
-            str(source),
-            "-o",
-            str(target),
-        ],
-        capture_output=True,
-        text=True,
-    )
-    assert built.returncode == 0, built.stderr
-    return target
-
-
-def python_cli(project_root: Path) -> str:
-    """The console script of the venv (or the one on PATH)."""
-    venv = project_root / ".venv" / "bin" / "compliant-spheres"
-    found = str(venv) if venv.is_file() else shutil.which("compliant-spheres")
-    assert found, "compliant-spheres is not installed (run the project's set-up)"
-    return found
-
-
-def read_rows(path: Path) -> list[dict[str, str]]:
-    """A CSV as dicts."""
-    with open(path, newline="") as handle:
-        return list(csv.DictReader(handle))
-
-
-def evaluate_with_both_tools(
-    project_root: Path, cpp_utility: Path, states: Path, out_dir: Path
-) -> tuple[list[dict[str, str]], list[dict[str, str]]]:
-    """The rows of compliantSpheresEvaluate and of `compliant-spheres evaluate` for one input table."""
-    cpp_out, python_out = out_dir / "cpp.csv", out_dir / "python.csv"
-    cpp = subprocess.run(
-        [str(cpp_utility), "-input", str(states), "-output", str(cpp_out)], capture_output=True, text=True
-    )
-    assert cpp.returncode == 0, cpp.stderr
-    python = subprocess.run(
-        [python_cli(project_root), "evaluate", "--input", str(states), "--output", str(python_out)],
-        capture_output=True,
-        text=True,
-        timeout=600,
-    )
-    assert python.returncode == 0, python.stderr
-    return read_rows(cpp_out), read_rows(python_out)
-
-
-def test_cpp_and_python_agree_on_random_states(project_root: Path, cpp_utility: Path, tmp_path: Path) -> None:
+def test_cpp_and_python_agree_on_random_states(
+    project_root: Path,
+    cpp_utility: Path,  # noqa: F811
+    tmp_path: Path,
+) -> None:
     """Every output within 1e-10 relative, the regimes equal, for 2688 random states per closure pair."""
     rows = random_states()
     # A shuffled second half: rows of one material are not always consecutive
     order = np.random.default_rng(7).permutation(len(rows) // 2) + len(rows) // 2
     rows = rows[: len(rows) // 2] + [rows[index] for index in order]
-    states = tmp_path / "states.csv"
-    with open(states, "w", newline="") as handle:
-        writer = csv.writer(handle)
-        writer.writerow(COLUMNS)
-        writer.writerows(rows)
+    states = write_states(tmp_path / "states.csv", COLUMNS, rows)
 
     cpp_rows, python_rows = evaluate_with_both_tools(project_root, cpp_utility, states, tmp_path)
     assert len(cpp_rows) == len(python_rows) == len(rows)
+    assert_rows_agree(cpp_rows, python_rows)
     regimes = {"collisional": 0, "jammed": 0, "inadmissible": 0}
-    failures = []
-    for number, (ours, theirs) in enumerate(zip(cpp_rows, python_rows, strict=True), start=1):
-        assert [ours[name] for name in COLUMNS] == [theirs[name] for name in COLUMNS]
-        regimes[ours["regime"]] += 1
-        if ours["regime"] != theirs["regime"]:
-            failures.append(f"row {number}: regime {ours['regime']} vs {theirs['regime']}")
-            continue
-        for name in COMPARED:
-            difference = relative_difference(float(ours[name]), float(theirs[name]))
-            if not difference <= TOLERANCE:
-                failures.append(f"row {number}: {name} {ours[name]} vs {theirs[name]} ({difference:.3g})")
-    assert not failures, f"{len(failures)} disagreements, first: " + "; ".join(failures[:10])
+    for row in cpp_rows:
+        regimes[row["regime"]] += 1
     # Both regimes (and rigid dense points) were exercised
     assert regimes["collisional"] > 1000 and regimes["jammed"] > 500 and regimes["inadmissible"] > 100, (
         regimes

@@ -13,6 +13,8 @@ from pathlib import Path
 
 import numpy as np
 import pytest
+from cross_helpers import assert_rows_agree
+from cross_helpers import read_rows as read_table
 from fluidfoam import readscalar
 
 from compliant_spheres.harness import folders
@@ -306,11 +308,9 @@ def test_byte_order_mark_is_accepted_by_both(tmp_path: Path, foam_env: dict[str,
     assert (
         py[0]
         == cc[0]
-        == "phi,shear_rate,rho_p,sigma,e,mu,effects,T,p,s,ratio,L,regime,collision_frequency,pPrime"
+        == "phi,shear_rate,rho_p,sigma,e,mu,effects,T,p,s,ratio,L,regime,collision_frequency,pPrime,Gamma"
     )
-    np.testing.assert_allclose(
-        [float(v) for v in py[1].split(",")[7:12]], [float(v) for v in cc[1].split(",")[7:12]], rtol=1e-13
-    )
+    assert_rows_agree(read_table(tmp_path / "cc.csv"), read_table(tmp_path / "py.csv"))
 
 
 def test_rows_stream_in_chunks_and_keep_their_numbers(tmp_path: Path) -> None:

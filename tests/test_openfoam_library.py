@@ -19,6 +19,7 @@ from dataclasses import dataclass
 from pathlib import Path
 
 import pytest
+from cross_helpers import FIELD_TOLERANCE
 from foam_helpers import (
     add_entry,
     all_finite,
@@ -36,7 +37,7 @@ WALL_SPEED = 0.2  # m/s, the top wall (tests/cases/couette/0/U.*)
 GAP = 0.02  # m, between the walls
 SHEAR_RATE = WALL_SPEED / GAP  # u' = 10 1/s
 TIME_STEPS = 20  # endTime / deltaT of the case
-RELATIVE_TOLERANCE = 1e-6
+RELATIVE_TOLERANCE = FIELD_TOLERANCE  # fields vs the reference at the nominal state (cross_helpers.py)
 
 # compliantSpheresCoeffs of the case (constant/turbulenceProperties.particles)
 SIGMA = 1e-3  # the phase's diameter, the default of sigma

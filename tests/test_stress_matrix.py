@@ -12,20 +12,18 @@ states derived from the C++ outputs equal the Python reference's counts.
 
 from __future__ import annotations
 
-import csv
 import itertools
 from pathlib import Path
 
 import numpy as np
 import pytest
-from test_cross_cpp_python import (  # the cross test's helpers: the g++ build and the CLI
-    COLUMNS,
-    COMPARED,
-    TOLERANCE,
+from cross_helpers import (  # the one C++-vs-Python comparison: the g++ build, the CLI, the tolerance
+    compare_rows,
     cpp_utility,  # noqa: F401  (a fixture)
     evaluate_with_both_tools,
-    relative_difference,
+    write_states,
 )
+from test_cross_cpp_python import COLUMNS
 
 from compliant_spheres import stress_matrix as matrix
 from compliant_spheres.model import (
@@ -88,13 +86,6 @@ def test_torquato_g0_is_continuous_at_049() -> None:
     assert out.p[1] >= out.p[0] and (out.p[1] - out.p[0]) / out.p[0] < 1e-10
 
 
-def _write_states(path: Path, rows: list[list[str]]) -> None:
-    with open(path, "w", newline="") as handle:
-        writer = csv.writer(handle)
-        writer.writerow(COLUMNS)
-        writer.writerows(rows)
-
-
 def _python_limiters(rows: list[dict[str, str]]) -> tuple[int, int]:
     """ν-capped (ν_max = matrix.NU_MAX) and rcp-limited counts of the Python reference on the rows."""
     capped = rcp = 0
@@ -117,22 +108,15 @@ def _python_limiters(rows: list[dict[str, str]]) -> tuple[int, int]:
 def test_cpp_equals_python_on_the_matrix(project_root: Path, cpp_utility: Path, tmp_path: Path) -> None:  # noqa: F811
     """Every 250th matrix state through both CSV tools: outputs to 1e-10, regimes and limiters equal."""
     rows = matrix.csv_rows(CROSS_STRIDE)
-    states = tmp_path / "states.csv"
-    _write_states(states, rows)
+    states = write_states(tmp_path / "states.csv", COLUMNS, rows)
     cpp_rows, python_rows = evaluate_with_both_tools(project_root, cpp_utility, states, tmp_path)
     assert len(cpp_rows) == len(python_rows) == len(rows) > 1e5
     print(f"\nstress matrix, C++ = Python: {len(rows)} states")
 
-    failures, regimes, derived_capped, derived_rcp = [], {}, 0, 0
-    for number, (ours, theirs) in enumerate(zip(cpp_rows, python_rows, strict=True), start=1):
+    failures = compare_rows(cpp_rows, python_rows)
+    regimes, derived_capped, derived_rcp = {}, 0, 0
+    for ours in cpp_rows:
         regimes[ours["regime"]] = regimes.get(ours["regime"], 0) + 1
-        if ours["regime"] != theirs["regime"]:
-            failures.append(f"row {number}: regime {ours['regime']} vs {theirs['regime']}")
-            continue
-        for name in COMPARED:
-            difference = relative_difference(float(ours[name]), float(theirs[name]))
-            if not difference <= TOLERANCE:
-                failures.append(f"row {number}: {name} {ours[name]} vs {theirs[name]} ({difference:.3g})")
         phi, shear = float(ours["phi"]), float(ours["shear_rate"])
         # The C++ side's limiters, derived from its outputs and the contract's inputs:
         # ν = s/(ρp φ u') (ρp = 1) above the cap; φ above 0.64 − rcpGap with correlation on

@@ -50,11 +50,12 @@ OUTPUT_COLUMNS: tuple[str, ...] = (
     "regime",
     "collision_frequency",
     "pPrime",
+    "Gamma",  # appended last: the columns before it keep their order and meaning
 )
 
 
 CHUNK_ROWS = 50_000  # rows evaluated at a time: memory stays bounded for any table length
-FINITE_COLUMNS: tuple[str, ...] = ("T", "p", "s", "ratio", "L", "collision_frequency", "pPrime")
+FINITE_COLUMNS: tuple[str, ...] = ("T", "p", "s", "ratio", "L", "collision_frequency", "pPrime", "Gamma")
 
 
 class RowError(ValueError):
@@ -224,6 +225,7 @@ def evaluate_rows(rows: Sequence[dict[str, str]], first_row: int = 1) -> list[di
             "regime": out.regime,
             "collision_frequency": out.collision_frequency,
             "pPrime": out.p_prime,
+            "Gamma": out.Gamma,
         }
         _check_finite(columns, [rows[m] for m in members], [m + first_row for m in members])
         for position, index in enumerate(members):

@@ -220,7 +220,7 @@ public:
 
     // Evaluation
 
-        //- T, p, s, s/p, L, regime, f, pPrime, nu at (phi, u', div(u)).
+        //- T, p, s, s/p, L, regime, f, pPrime, nu, Gamma at (phi, u', div(u)).
         //  Throws InputError for phi outside [0, 1), u' < 0 or not finite,
         //  div(u) not finite; rigid spheres at phi >= phic give regime
         //  inadmissible and NaN outputs unless limiters.limitRigid.
@@ -349,6 +349,11 @@ public:
             result.collisionFrequency = stresses.collisionFrequency;
             result.pPrime = stresses.pPrime;
             result.nu = stresses.nu;
+            result.Gamma = dissipationRate
+            (
+                stress_, result.regime == Regime::jammed ? phic_ : phi,
+                lengthRatio, result.T, result.collisionFrequency
+            );
             if (result.nu > limiters_.nuMax)
             {
                 result.nu = limiters_.nuMax;

@@ -9,6 +9,9 @@
           collisionFrequency  f = omega/(1 + omega tauc), or 1/tauc jammed [1/s]
           pPrime              dp/dphi at fixed T and u' [Pa]
           nu                  s/(rhoP phi u'), capped at nuMax [m^2/s]
+          Gamma               dissipation rate of fluctuation energy
+                              [W/m^3 = Pa/s] (MODEL.md "Stresses and
+                              dissipation"; = s u' - p_coll div(u))
           regime              collisional | jammed | inadmissible (NaN outputs)
           rcpLimited          B evaluated at 0.64 - rcpGap
           rigidLimited        g0 evaluated at phic - phicGap (CFD mode)
@@ -36,6 +39,7 @@ struct Result
     double collisionFrequency;
     double pPrime;
     double nu;
+    double Gamma;
     Regime regime;
     bool rcpLimited;
     bool rigidLimited;
@@ -55,6 +59,7 @@ struct Result
         result.collisionFrequency = nan;
         result.pPrime = nan;
         result.nu = nan;
+        result.Gamma = nan;
         result.regime = Regime::inadmissible;
         result.rcpLimited = false;
         result.rigidLimited = false;

@@ -14,6 +14,9 @@
             s = (J/15) rhoP phic sigma^2 u'/tauc + c_eta r p_el
             p_el = (pi/8) E (phi - phic) with contactNetwork, else 0
             c_eta = 4J/(5 sqrt(pi)(1+eps)), r = sigma u'/x  (eq. 46, [choice] 1+eps)
+          dissipation rate (MODEL.md "Stresses and dissipation")
+            Gamma = (1/2) rhoP phi  (1 - eps^2)(sigma/L) T f      collisional
+            Gamma = (1/2) rhoP phic (1 - eps^2)(sigma/L) T/tauc   jammed
 \*---------------------------------------------------------------------------*/
 
 #ifndef compliantSpheres_Stresses_H
@@ -38,6 +41,7 @@ struct StressCoefficients
     double viscosity;            // (J/15) sigma^2
     double frequencyPerSpeed;    // 24/(sqrt(pi) sigma): omega = this G x
     double stressRatio;          // c_eta = 4J/(5 sqrt(pi)(1+eps))
+    double dissipation;          // (1/2) rhoP (1 - eps^2)
     double elasticModulus;       // (pi/8) E with contactNetwork, else 0
     double jammedPressure;       // rhoP phic (1+eps)(sqrt(pi)/12) sigma/tauc
     double jammedShear;          // (J/15) rhoP phic sigma^2/tauc
@@ -65,6 +69,7 @@ struct StressCoefficients
         viscosity(pairCorrection/15*sigma_*sigma_),
         frequencyPerSpeed(24/(constants::sqrtPi*sigma_)),            // eq. 13
         stressRatio(4*pairCorrection/(5*constants::sqrtPi*(1 + epsilon))), // eq. 46
+        dissipation(0.5*rhoP_*(1 - epsilon*epsilon)),
         elasticModulus(contactNetwork ? constants::pi/8*youngsModulus : 0),  // eq. 44
         jammedPressure(0),
         jammedShear(0),
@@ -163,6 +168,22 @@ inline Stresses jammedStresses
     }
     stresses.nu = c.jammedViscosity/phi + yieldViscosity;
     return stresses;
+}
+
+//- Gamma, both regimes: (1/2) rhoP (1 - eps^2) phiShare (sigma/L) T f, with
+//  phiShare = phi and f = omega/(1 + omega tauc) collisional, phiShare =
+//  phic and f = 1/tauc jammed (MODEL.md "Stresses and dissipation"); the
+//  local T solve makes it equal to s u' - p_coll div(u)
+inline double dissipationRate
+(
+    const StressCoefficients& c,
+    double phiShare,
+    double lengthRatio,          // L/sigma >= 1
+    double temperature,
+    double collisionFrequency
+)
+{
+    return c.dissipation*phiShare*temperature*collisionFrequency/lengthRatio;
 }
 
 } // End namespace compliantSpheres

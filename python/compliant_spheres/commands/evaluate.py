@@ -19,7 +19,7 @@ def register(commands: argparse._SubParsersAction) -> None:
     parser = commands.add_parser(
         "evaluate",
         help="evaluate the model at one state or for a CSV table of states",
-        description="Evaluate T, p, s, s/p, L, regime, collision frequency and pPrime (MODEL.md).",
+        description="Evaluate T, p, s, s/p, L, regime, collision frequency, pPrime and Gamma (MODEL.md).",
     )
     parser.add_argument("--input", type=Path, help="CSV of states (see README for the columns)")
     parser.add_argument("--output", type=Path, help="CSV to write: the input columns plus the outputs")
@@ -101,6 +101,7 @@ def handle(args: argparse.Namespace) -> int:
         "collision_frequency": float(out.collision_frequency),
         "pPrime": float(out.p_prime),
         "nu": float(out.nu),
+        "Gamma": float(out.Gamma),
         "phic": model.phic,
         "epsilon": model.epsilon,
         "J": model.pair_correction,

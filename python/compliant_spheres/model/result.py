@@ -25,6 +25,7 @@ class Result:
     collision_frequency: np.ndarray
     p_prime: np.ndarray
     nu: np.ndarray
+    Gamma: np.ndarray  # dissipation rate of fluctuation energy, W/m³ = Pa/s (MODEL.md)
     rcp_limited: np.ndarray
     rigid_limited: np.ndarray
     nu_capped: np.ndarray

@@ -29,7 +29,7 @@ from .radial_distribution import (
     radial_distribution_prime,
 )
 from .result import Result
-from .stresses import SQRT_PI, StressCoefficients, collisional_stresses, jammed_stresses
+from .stresses import SQRT_PI, StressCoefficients, collisional_stresses, dissipation_rate, jammed_stresses
 from .temperature_solve import BalanceCoefficients, solve_fluctuation_velocity
 
 
@@ -84,7 +84,7 @@ class CompliantSpheres:
         )
 
     def evaluate(self, phi, shear_rate, div_u=0.0) -> Result:
-        """T, p, s, s/p, L, regime, f, pPrime and ν for states (φ, u', ∇·u), broadcast."""
+        """T, p, s, s/p, L, regime, f, pPrime, ν and Γ for states (φ, u', ∇·u), broadcast."""
         phi, shear_rate, div_u = check_state(phi, shear_rate, div_u)
         shape = phi.shape  # computed on flat arrays, returned in the broadcast shape
         phi, shear_rate, div_u = phi.ravel(), shear_rate.ravel(), div_u.ravel()
@@ -134,6 +134,9 @@ class CompliantSpheres:
             nu = np.minimum(nu, lim.nu_max)
         ratio = self.stress.stress_ratio_factor * fluctuation_ratio  # s/p = η in every regime
         temperature = x**2
+        gamma = dissipation_rate(
+            self.stress, np.where(jammed, self.phic, phi), length, temperature, out.collision_frequency
+        )
         regime = np.where(jammed, "jammed", np.where(inadmissible, "inadmissible", "collisional"))
         rcp_limited = (phi > RANDOM_CLOSE_PACKING - lim.rcp_gap) & fx.correlation & ~inadmissible
 
@@ -158,6 +161,7 @@ class CompliantSpheres:
             collision_frequency=shaped(admissible(out.collision_frequency)),
             p_prime=shaped(admissible(out.p_prime)),
             nu=shaped(admissible(nu)),
+            Gamma=shaped(admissible(gamma)),
             rcp_limited=shaped(rcp_limited),
             rigid_limited=shaped(rigid_limited),
             nu_capped=shaped(nu_capped & ~inadmissible),

@@ -1,4 +1,4 @@
-"""Pressure, shear stress, collision frequency, pPrime and ν in both regimes (MODEL.md eqs. 41–47)."""
+"""Pressure, shear stress, collision frequency, pPrime, ν and Γ in both regimes (MODEL.md eqs. 41–47)."""
 
 from __future__ import annotations
 
@@ -90,3 +90,18 @@ def jammed_stresses(
         )
         nu = c.pair_correction / 15.0 * c.phic * c.sigma**2 / (phi * tau) + yield_part
     return Stresses(p, s, frequency, p_prime, nu)
+
+
+def dissipation_rate(
+    c: StressCoefficients,
+    phi_share: np.ndarray,
+    length: np.ndarray,
+    temperature: np.ndarray,
+    frequency: np.ndarray,
+) -> np.ndarray:
+    """Γ = (1/2) ρp φ (1−ε²)(σ/L) T f collisional; φ → φc and f = 1/τc jammed (MODEL.md).
+
+    phi_share is φ or φc and frequency f or 1/τc by regime; the local T solve makes Γ equal to
+    s_coll u' − p_coll ∇·u.
+    """
+    return 0.5 * c.rho_p * (1.0 - c.epsilon**2) * phi_share * c.sigma / length * temperature * frequency

@@ -40,6 +40,12 @@ namespace
 //  [0, 1]); negative alpha on round-off is read as 0.
 const Foam::scalar largestVolumeFraction = 1 - 1e-9;
 
+//- The volume fraction the core is given for a cell's alpha
+Foam::scalar modelVolumeFraction(const Foam::scalar alpha)
+{
+    return Foam::min(Foam::max(alpha, Foam::scalar(0)), largestVolumeFraction);
+}
+
 //- A uniform field's value, NaN if it is not uniform (over all processors)
 Foam::scalar uniformValue(const Foam::volScalarField& field)
 {
@@ -134,9 +140,7 @@ Foam::RASModels::compliantSpheresModel::evaluate
     const symmTensor deviatoricD(dev(D));
     const scalar shearRate = std::sqrt(2*(deviatoricD && deviatoricD));
     const scalar divU = tr(D);
-    const scalar phi = min(max(alpha, scalar(0)), largestVolumeFraction);
-
-    return model_->evaluate(phi, shearRate, divU);
+    return model_->evaluate(modelVolumeFraction(alpha), shearRate, divU);
 }
 
 
@@ -145,13 +149,7 @@ void Foam::RASModels::compliantSpheresModel::correctNut()
     const volTensorField gradU(fvc::grad(this->U_));
     const volScalarField& alpha = this->alpha_;
 
-    // Constants of the dissipation rate Gamma/(rhoP phi) (MODEL.md
-    // "Stresses and dissipation"): (1/2)(1 - eps^2)(sigma/L) T f, times
-    // phic/phi in the jammed regime, where Gamma carries phic, not phi
-    const scalar epsilon = model_->effectiveRestitution();
-    const scalar halfInelasticity = 0.5*(1 - epsilon*epsilon);
-    const scalar sigma = model_->material().sigma;
-    const scalar phic = model_->criticalVolumeFraction();
+    const scalar rhoP = model_->material().rhoP;
 
     // The values of every state field at one set of positions (the cells,
     // or the faces of one patch); assigning allocates nothing.
@@ -180,12 +178,10 @@ void Foam::RASModels::compliantSpheresModel::correctNut()
         values.pPrime[i] = result.pPrime;
         values.L[i] = result.L;
         values.regime[i] = scalar(int(result.regime));
-        const scalar phiShare =
-            result.regime == ::compliantSpheres::Regime::jammed
-          ? phic/max(alphaValue, phic) : 1;
-        values.dissipation[i] =
-            halfInelasticity*(sigma/result.L)*result.T
-           *result.collisionFrequency*phiShare;
+        // The core's Gamma per unit mass, Gamma/(rhoP phi); at phi = 0 its
+        // limit, 0 (Gamma carries phi f, and f vanishes with phi)
+        const scalar phi = modelVolumeFraction(alphaValue);
+        values.dissipation[i] = phi > 0 ? result.Gamma/(rhoP*phi) : 0;
     };
 
     compliantSpheresCounts counts;

@@ -14,7 +14,7 @@ Description
         or names joined by `+`), radial, restitution (names of the core's
         closure tables, default their first rows)    optional, may be empty
     Output: the input columns as given, then
-        T, p, s, ratio, L, regime, collision_frequency, pPrime
+        T, p, s, ratio, L, regime, collision_frequency, pPrime, Gamma
     in full double precision (%.17g); `nan` for inadmissible points (rigid
     spheres at phi >= phic), whose regime is spelled `inadmissible`.
 
@@ -72,7 +72,7 @@ const Column requiredColumns[] =
     {phiColumn, shearRateColumn, rhoPColumn, sigmaColumn, eColumn, muColumn};
 
 const char* const outputColumns =
-    "T,p,s,ratio,L,regime,collision_frequency,pPrime";
+    "T,p,s,ratio,L,regime,collision_frequency,pPrime,Gamma";
 
 
 void printUsage(std::FILE* stream)
@@ -277,7 +277,7 @@ void requireFinite
         {"T", result.T}, {"p", result.p}, {"s", result.s},
         {"ratio", result.ratio}, {"L", result.L},
         {"collision_frequency", result.collisionFrequency},
-        {"pPrime", result.pPrime}
+        {"pPrime", result.pPrime}, {"Gamma", result.Gamma}
     };
     for (const auto& value : values)
     {
@@ -498,6 +498,7 @@ std::string evaluateTable(std::istream& input, long& nRows)
             output += regimeName(result.regime);
             appendNumber(output, result.collisionFrequency);
             appendNumber(output, result.pPrime);
+            appendNumber(output, result.Gamma);
             output += '\n';
         }
         catch (const InputError& error)
