@@ -3,28 +3,20 @@ Application
     compliantSpheresEvaluate
 
 Description
-    Evaluate the compliant-sphere rheology (MODEL.md) for a CSV table of
-    states with the pure C++ core alone (no OpenFOAM libraries needed).  The
-    CSV contract is the Python CLI's (`compliant-spheres evaluate`):
+    The test oracle of the pure C++ core: evaluates the compliant-sphere
+    rheology (MODEL.md) for a CSV table of states, with no OpenFOAM library.
+    The CSV contract is the Python CLI's (`compliant-spheres evaluate`,
+    python/compliant_spheres/table.py): the same columns, defaults, output
+    and messages, so that an outside reference can check both codes.
 
-    Input columns (header row; any order):
-        phi, shear_rate, rho_p, sigma, e, mu          required
-        div_u (default 0), kn (needed with compliance), beta0 (default 0),
-        phic (default from the model), effects (default all: `all`, `none`
-        or names joined by `+`), radial, restitution (names of the core's
-        closure tables, default their first rows)    optional, may be empty
-    Output: the input columns as given, then
-        T, p, s, ratio, L, regime, collision_frequency, pPrime, Gamma
-    in full double precision (%.17g); `nan` for inadmissible points (rigid
-    spheres at phi >= phic), whose regime is spelled `inadmissible`.
-
-    A bad file, header or row is reported as `<input>: <reason>` with its
-    1-based data row number; an admissible state whose result overflows
-    double precision is such an error too (never a NaN result).  The run then
-    exits with status 2 (as every bad argument) and writes no output file
-    (the table is written to a temporary file that is renamed only when every
-    row passed).  A UTF-8 byte-order mark is skipped, blank lines are not
-    rows, a NUL byte makes the file not a CSV file.
+    Input columns: the table `columns` below (header row, any order);
+    closures and effects are named as in the core's tables.  Output: the
+    input line as given, then the table `outputs` (%.17g, `nan` where the
+    point is inadmissible).  A bad file, header or row is reported as
+    `<input>: <reason>` naming the 1-based data row; so is an admissible
+    state whose result overflows double precision (never a NaN result).
+    The run then exits with status 2 (as every bad argument) and writes no
+    output file (a temporary file is renamed only when every row passed).
 
 Usage
     compliantSpheresEvaluate -input states.csv -output results.csv
@@ -32,6 +24,7 @@ Usage
 \*---------------------------------------------------------------------------*/
 
 #include "compliantSpheres.H"
+#include "CsvReader.H"
 
 #include <cerrno>
 #include <cmath>
@@ -39,9 +32,7 @@ Usage
 #include <cstdlib>
 #include <cstring>
 #include <fstream>
-#include <limits>
 #include <memory>
-#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -51,32 +42,79 @@ Usage
 namespace
 {
 
+using namespace compliantSpheres;
+
 const char* const programName = "compliantSpheresEvaluate";
 
-//- The columns of the CSV contract, in the Python CLI's order
-const char* const inputColumns[] =
+//- The input columns, in the Python CLI's order.  The first three are the
+//  state (phi, u', div u), the last three words; the others set a Material
+//  field (an empty cell keeps the Material's default).
+struct Column
 {
-    "phi", "shear_rate", "div_u", "kn", "rho_p", "sigma", "e", "mu",
-    "beta0", "phic", "effects", "radial", "restitution"
-};
-const int nInputColumns = 13;
-
-enum Column
-{
-    phiColumn, shearRateColumn, divUColumn, knColumn, rhoPColumn, sigmaColumn,
-    eColumn, muColumn, beta0Column, phicColumn, effectsColumn, radialColumn,
-    restitutionColumn
+    const char* name;
+    bool required;
+    double Material::* field;
+    const char* parameter;      // the core's name for it, where it differs
 };
 
-const Column requiredColumns[] =
-    {phiColumn, shearRateColumn, rhoPColumn, sigmaColumn, eColumn, muColumn};
+const Column columns[] =
+{
+    {"phi", true, nullptr, nullptr},
+    {"shear_rate", true, nullptr, "shearRate"},
+    {"div_u", false, nullptr, "divU"},           // default 0: simple shear
+    {"kn", false, &Material::kn, nullptr},
+    {"rho_p", true, &Material::rhoP, "rhoP"},
+    {"sigma", true, &Material::sigma, nullptr},
+    {"e", true, &Material::e, nullptr},
+    {"mu", true, &Material::mu, nullptr},
+    {"beta0", false, &Material::beta0, nullptr},
+    {"phic", false, &Material::phic, nullptr},
+    {"effects", false, nullptr, nullptr},        // default all
+    {"radial", false, nullptr, radialDistributionKeyword},
+    {"restitution", false, nullptr, effectiveRestitutionKeyword},
+};
+const int nColumns = sizeof(columns)/sizeof(columns[0]);
+const int firstWord = nColumns - 3;
 
-const char* const outputColumns =
-    "T,p,s,ratio,L,regime,collision_frequency,pPrime,Gamma";
+//- The output columns; the regime (no number) is spelt by name
+struct Output
+{
+    const char* name;
+    double Result::* value;
+};
+
+const Output outputs[] =
+{
+    {"T", &Result::T}, {"p", &Result::p}, {"s", &Result::s},
+    {"ratio", &Result::ratio}, {"L", &Result::L}, {"regime", nullptr},
+    {"collision_frequency", &Result::collisionFrequency},
+    {"pPrime", &Result::pPrime}, {"Gamma", &Result::Gamma},
+};
+
+
+std::string joined(const std::vector<std::string>& names)
+{
+    std::string text;
+    for (const std::string& name : names) text += (text.empty() ? "" : ", ") + name;
+    return text;
+}
+
+
+std::string outputHeader()
+{
+    std::string text;
+    for (const Output& output : outputs) text += (text.empty() ? "" : ",") + std::string(output.name);
+    return text;
+}
 
 
 void printUsage(std::FILE* stream)
 {
+    std::vector<std::string> required, optional;
+    for (const Column& column : columns)
+    {
+        (column.required ? required : optional).push_back(column.name);
+    }
     std::fprintf
     (
         stream,
@@ -86,41 +124,26 @@ void printUsage(std::FILE* stream)
         "Evaluate the compliant-sphere rheology (Jenkins & Berzi) for every row of\n"
         "a CSV table of states, with the same columns as `compliant-spheres evaluate`.\n"
         "\n"
-        "Input columns (header row, any order):\n"
-        "  required: phi, shear_rate [1/s], rho_p [kg/m^3], sigma [m], e, mu\n"
-        "  optional (may be absent or empty):\n"
-        "    div_u [1/s]   default 0 (simple shear)\n"
-        "    kn [N/m]      contact stiffness; needed when compliance is on\n"
-        "    beta0         default 0\n"
-        "    phic          default: from mu (friction on) or 0.634\n"
-        "    effects       all (default), none, or names joined by '+' from\n"
-        "                  pairDistribution, friction, correlation, compliance,\n"
-        "                  contactNetwork\n"
-        "    radial        %s (the first is the default)\n"
-        "    restitution   %s (the first is the default)\n"
+        "Input columns (header row, any order; SI units):\n"
+        "  required: %s\n"
+        "  optional (may be absent or empty): %s\n"
+        "    div_u default 0 (simple shear); kn needed when compliance is on;\n"
+        "    beta0 default 0; phic default from mu (friction on) or 0.634;\n"
+        "    effects default all; %s\n"
+        "    radial       %s (the first is the default)\n"
+        "    restitution  %s (the first is the default)\n"
         "Output: the input columns as given, then\n"
         "  %s\n"
         "printed with %%.17g; nan where the point is inadmissible (rigid spheres\n"
         "at phi >= phic).\n"
         "\n"
         "A bad row stops the run with its row number (1-based data row) and the\n"
-        "reason; the exit status is then 1 and no output file is written.\n",
-        programName, programName,
-        compliantSpheres::closureNames(compliantSpheres::radialDistributions).c_str(),
-        compliantSpheres::closureNames(compliantSpheres::effectiveRestitutions).c_str(),
-        outputColumns
+        "reason; the exit status is then 2 and no output file is written.\n",
+        programName, programName, joined(required).c_str(), joined(optional).c_str(),
+        Effects::admissibleSpelling(), closureNames(radialDistributions).c_str(),
+        closureNames(effectiveRestitutions).c_str(), outputHeader().c_str()
     );
 }
-
-
-//- A bad input: the message is printed after the input's name, exit status 2
-struct TableError : public std::runtime_error
-{
-    explicit TableError(const std::string& message)
-    :
-        std::runtime_error(message)
-    {}
-};
 
 
 std::string rowPrefix(long row)
@@ -129,167 +152,64 @@ std::string rowPrefix(long row)
 }
 
 
-std::string trimmed(const std::string& text)
+//- A number cell; text that is not a number throws TableError naming it
+double number(const std::string& value, const char* column, long row)
 {
-    const char* blanks = " \t\r\n";
-    const std::string::size_type first = text.find_first_not_of(blanks);
-    if (first == std::string::npos) return std::string();
-    const std::string::size_type last = text.find_last_not_of(blanks);
-    return text.substr(first, last - first + 1);
-}
-
-
-//- Split one CSV record (RFC 4180 quoting: "a,b" and "" inside quotes).
-//  Returns false on an unterminated quote.
-bool splitRecord(const std::string& line, std::vector<std::string>& fields)
-{
-    fields.clear();
-    std::string field;
-    bool quoted = false;
-    for (std::string::size_type i = 0; i < line.size(); ++i)
-    {
-        const char c = line[i];
-        if (quoted)
-        {
-            if (c == '"')
-            {
-                if (i + 1 < line.size() && line[i + 1] == '"')
-                {
-                    field += '"';
-                    ++i;
-                }
-                else
-                {
-                    quoted = false;
-                }
-            }
-            else
-            {
-                field += c;
-            }
-        }
-        else if (c == '"')
-        {
-            quoted = true;
-        }
-        else if (c == ',')
-        {
-            fields.push_back(field);
-            field.clear();
-        }
-        else
-        {
-            field += c;
-        }
-    }
-    fields.push_back(field);
-    return !quoted;
-}
-
-
-//- A number column: empty gives the default; text that is not a number
-//  throws TableError naming the column
-double numberField
-(
-    const std::string& text,
-    const char* column,
-    double defaultValue,
-    long row
-)
-{
-    const std::string value = trimmed(text);
-    if (value.empty()) return defaultValue;
-    errno = 0;
     char* end = nullptr;
-    const double number = std::strtod(value.c_str(), &end);
+    const double parsed = std::strtod(value.c_str(), &end);
     if (end == value.c_str() || *end != '\0')
     {
-        throw TableError
-        (
-            rowPrefix(row) + column + " = '" + value + "' is not a number"
-        );
+        throw TableError(rowPrefix(row) + column + " = '" + value + "' is not a number");
     }
-    return number;
+    return parsed;
 }
 
 
-//- The parameters that define one model; consecutive rows that share them
-//  share the Model (its constructor validates and precomputes)
+//- The model of one row: rows that share it share the Model (its
+//  constructor validates and precomputes)
 struct ModelKey
 {
-    double kn, rhoP, sigma, e, mu, beta0, phic;
-    std::string effects, radial, restitution;
-
-    static bool same(double a, double b)
-    {
-        return a == b || (std::isnan(a) && std::isnan(b));
-    }
+    Material material;
+    std::string words[3];
 
     bool operator==(const ModelKey& other) const
     {
+        for (const Column& column : columns)
+        {
+            if (!column.field) continue;
+            const double a = material.*column.field, b = other.material.*column.field;
+            if (!(a == b || (std::isnan(a) && std::isnan(b)))) return false;
+        }
         return
-            same(kn, other.kn) && same(rhoP, other.rhoP)
-         && same(sigma, other.sigma) && same(e, other.e) && same(mu, other.mu)
-         && same(beta0, other.beta0) && same(phic, other.phic)
-         && effects == other.effects && radial == other.radial
-         && restitution == other.restitution;
+            words[0] == other.words[0] && words[1] == other.words[1]
+         && words[2] == other.words[2];
     }
 };
 
 
-//- The CSV column of a core parameter, when the names differ
-const char* columnOfParameter(const std::string& parameter)
+std::string formatted(double value)
 {
-    if (parameter == "shearRate") return "shear_rate";
-    if (parameter == "divU") return "div_u";
-    if (parameter == "rhoP") return "rho_p";
-    if (parameter == "radialDistribution") return "radial";
-    if (parameter == "effectiveRestitution") return "restitution";
-    return nullptr;
+    if (std::isnan(value)) return "nan";
+    char text[40];
+    std::snprintf(text, sizeof(text), "%.17g", value);
+    return text;
 }
-
-
-std::string describe(const compliantSpheres::InputError& error, long row)
-{
-    std::string text = "row " + std::to_string(row);
-    const char* column = columnOfParameter(error.parameter());
-    if (column) text += std::string(" (column ") + column + ")";
-    return text + ": " + error.what();
-}
-
-
-void appendNumber(std::string& line, double value);
 
 
 //- An admissible state must give finite numbers: an overflow is an error
 //  naming the row and the state as written (the Python reader's message)
-void requireFinite
-(
-    const compliantSpheres::Result& result,
-    const std::string& shearRate,
-    const std::string& divU,
-    long row
-)
+void requireFinite(const Result& result, const std::string cells[], long row)
 {
-    if (result.regime == compliantSpheres::Regime::inadmissible) return;
-    const std::pair<const char*, double> values[] =
+    if (result.regime == Regime::inadmissible) return;
+    for (const Output& output : outputs)
     {
-        {"T", result.T}, {"p", result.p}, {"s", result.s},
-        {"ratio", result.ratio}, {"L", result.L},
-        {"collision_frequency", result.collisionFrequency},
-        {"pPrime", result.pPrime}, {"Gamma", result.Gamma}
-    };
-    for (const auto& value : values)
-    {
-        if (!std::isfinite(value.second))
+        if (output.value && !std::isfinite(result.*output.value))
         {
-            std::string number;
-            appendNumber(number, value.second);
-            const std::string div = trimmed(divU).empty() ? "0" : trimmed(divU);
             throw TableError
             (
-                rowPrefix(row) + value.first + " = " + number.substr(1)
-              + " at shear_rate = " + trimmed(shearRate) + ", div_u = " + div
+                rowPrefix(row) + output.name + " = " + formatted(result.*output.value)
+              + " at shear_rate = " + cells[1] + ", div_u = "
+              + (cells[2].empty() ? "0" : cells[2])
               + ": the state is beyond what the model can represent in double"
                 " precision; admissible: states whose stresses stay finite"
                 " (|shear_rate|, |div_u| far below 1e150/sigma 1/s)"
@@ -299,72 +219,25 @@ void requireFinite
 }
 
 
-void appendNumber(std::string& line, double value)
+//- The header's positions of the contract's columns (-1: absent), and its
+//  number of fields
+std::vector<int> readHeader(const std::string& line, std::size_t& nFields)
 {
-    line += ',';
-    if (std::isnan(value))
-    {
-        line += "nan";
-        return;
-    }
-    char text[40];
-    std::snprintf(text, sizeof(text), "%.17g", value);
-    line += text;
-}
-
-
-//- Evaluate every row of the input text; returns the output text
-std::string evaluateTable(std::istream& input, long& nRows)
-{
-    using namespace compliantSpheres;
-
-    std::string line;
-    long lineNumber = 1;
-    if (!std::getline(input, line))
-    {
-        throw TableError("the input is empty (a header row is needed)");
-    }
-    // A NUL byte: a binary file, not text (the same test as the Python reader)
-    auto requireText = [&lineNumber](const std::string& text)
-    {
-        if (text.find('\0') != std::string::npos)
-        {
-            throw TableError
-            (
-                "line " + std::to_string(lineNumber)
-              + " holds a NUL byte: not a text CSV file"
-            );
-        }
-    };
-    requireText(line);
-    if (line.size() >= 3 && line.compare(0, 3, "\xEF\xBB\xBF") == 0)
-    {
-        line.erase(0, 3);                                   // UTF-8 byte-order mark
-    }
-    if (!line.empty() && line[line.size() - 1] == '\r') line.erase(line.size() - 1);
-
-    std::vector<std::string> fields;
-    if (!splitRecord(line, fields))
-    {
-        throw TableError("header: unterminated quote");
-    }
-    const std::size_t nFields = fields.size();
-
-    // Map every header column to a contract column
-    int position[nInputColumns];
-    for (int c = 0; c < nInputColumns; ++c) position[c] = -1;
-    std::string unknown;
-    for (std::size_t i = 0; i < nFields; ++i)
+    std::vector<std::string> fields, unknown, missing;
+    if (!CsvReader::split(line, fields)) throw TableError("header: unterminated quote");
+    nFields = fields.size();
+    std::vector<int> position(nColumns, -1);
+    for (std::size_t i = 0; i < fields.size(); ++i)
     {
         const std::string name = trimmed(fields[i]);
         int found = -1;
-        for (int c = 0; c < nInputColumns; ++c)
+        for (int c = 0; c < nColumns; ++c)
         {
-            if (name == inputColumns[c]) found = c;
+            if (name == columns[c].name) found = c;
         }
         if (found < 0)
         {
-            unknown += (unknown.empty() ? "" : ", ") + ("'" + name + "'");
+            unknown.push_back("'" + name + "'");
         }
         else if (position[found] >= 0)
         {
@@ -375,46 +248,39 @@ std::string evaluateTable(std::istream& input, long& nRows)
             position[found] = static_cast<int>(i);
         }
     }
-    std::string known;
-    for (int c = 0; c < nInputColumns; ++c)
+    std::vector<std::string> known;
+    for (const Column& column : columns)
     {
-        known += (c ? ", " : "") + std::string(inputColumns[c]);
+        known.push_back(column.name);
+        if (column.required && position[known.size() - 1] < 0) missing.push_back(column.name);
     }
     if (!unknown.empty())
     {
-        throw TableError("header: unknown column(s) " + unknown + "; known: " + known);
+        throw TableError("header: unknown column(s) " + joined(unknown) + "; known: " + joined(known));
     }
-    std::string missing;
-    for (const Column column : requiredColumns)
-    {
-        if (position[column] < 0)
-        {
-            missing += (missing.empty() ? "" : ", ") + std::string(inputColumns[column]);
-        }
-    }
-    if (!missing.empty())
-    {
-        throw TableError("header: missing column(s) " + missing);
-    }
+    if (!missing.empty()) throw TableError("header: missing column(s) " + joined(missing));
+    return position;
+}
 
-    std::string output = line + "," + outputColumns + "\n";
 
-    ModelKey previousKey;
+//- Evaluate every row of the input; returns the output text
+std::string evaluateTable(std::istream& input, long& nRows)
+{
+    CsvReader reader(input);
+    std::string line;
+    if (!reader.next(line)) throw TableError("the input is empty (a header row is needed)");
+    std::size_t nFields = 0;
+    const std::vector<int> position = readHeader(line, nFields);
+    std::vector<std::string> fields;
+
+    std::string output = line + "," + outputHeader() + "\n";
+    ModelKey previous;
     std::unique_ptr<Model> model;
-
     nRows = 0;
-    while (std::getline(input, line))
+    while (reader.next(line))
     {
-        ++lineNumber;
-        requireText(line);
-        if (!line.empty() && line[line.size() - 1] == '\r') line.erase(line.size() - 1);
-        if (line.empty()) continue;                         // blank lines are not rows
         const long row = ++nRows;
-
-        if (!splitRecord(line, fields))
-        {
-            throw TableError(rowPrefix(row) + "unterminated quote");
-        }
+        if (!CsvReader::split(line, fields)) throw TableError(rowPrefix(row) + "unterminated quote");
         if (fields.size() != nFields)
         {
             throw TableError
@@ -424,91 +290,73 @@ std::string evaluateTable(std::istream& input, long& nRows)
             );
         }
 
-        const double nan = std::numeric_limits<double>::quiet_NaN();
-        auto text = [&](Column column) -> std::string
+        // The cells of the contract's columns, trimmed ("" where absent)
+        std::string cells[nColumns];
+        std::vector<std::string> missing;
+        for (int c = 0; c < nColumns; ++c)
         {
-            return position[column] < 0 ? std::string() : fields[position[column]];
-        };
-        auto number = [&](Column column, double defaultValue) -> double
+            if (position[c] >= 0) cells[c] = trimmed(fields[position[c]]);
+            if (columns[c].required && cells[c].empty()) missing.push_back(columns[c].name);
+        }
+        if (!missing.empty())
         {
-            return numberField(text(column), inputColumns[column], defaultValue, row);
-        };
+            throw TableError(rowPrefix(row) + "missing value for " + joined(missing));
+        }
 
-        for (const Column column : requiredColumns)
+        double state[3] = {0, 0, 0};                         // div_u: 0 when empty
+        ModelKey key;
+        for (int c = 0; c < nColumns; ++c)
         {
-            if (trimmed(text(column)).empty())
+            if (c >= firstWord)
             {
-                throw TableError
-                (
-                    rowPrefix(row) + "missing value for " + inputColumns[column]
-                );
+                key.words[c - firstWord] = cells[c];
+            }
+            else if (!cells[c].empty())
+            {
+                const double value = number(cells[c], columns[c].name, row);
+                (columns[c].field ? key.material.*columns[c].field : state[c]) = value;
             }
         }
 
-        const double phi = number(phiColumn, nan);
-        const double shearRate = number(shearRateColumn, nan);
-        const double divU = number(divUColumn, 0);
-
-        ModelKey key;
-        key.kn = number(knColumn, nan);
-        key.rhoP = number(rhoPColumn, nan);
-        key.sigma = number(sigmaColumn, nan);
-        key.e = number(eColumn, nan);
-        key.mu = number(muColumn, nan);
-        key.beta0 = number(beta0Column, 0);
-        key.phic = number(phicColumn, nan);
-        key.effects = trimmed(text(effectsColumn));
-        key.radial = trimmed(text(radialColumn));
-        key.restitution = trimmed(text(restitutionColumn));
-
         try
         {
-            if (!model || !(key == previousKey))
+            if (!model || !(key == previous))
             {
-                model.reset();
-                Material material;
-                material.sigma = key.sigma;
-                material.rhoP = key.rhoP;
-                material.e = key.e;
-                material.mu = key.mu;
-                material.beta0 = key.beta0;
-                material.kn = key.kn;
-                material.phic = key.phic;
+                model.reset();                              // a bad key leaves none
                 model.reset
                 (
                     new Model
                     (
-                        material, Effects::parse(key.effects),
-                        Closures::select(key.radial, key.restitution)
+                        key.material, Effects::parse(key.words[0]),
+                        Closures::select(key.words[1], key.words[2])
                     )
                 );
-                previousKey = key;
+                previous = key;
             }
-
-            const Result result = model->evaluate(phi, shearRate, divU);
-            requireFinite(result, text(shearRateColumn), text(divUColumn), row);
+            const Result result = model->evaluate(state[0], state[1], state[2]);
+            requireFinite(result, cells, row);
 
             output += line;
-            appendNumber(output, result.T);
-            appendNumber(output, result.p);
-            appendNumber(output, result.s);
-            appendNumber(output, result.ratio);
-            appendNumber(output, result.L);
-            output += ',';
-            output += regimeName(result.regime);
-            appendNumber(output, result.collisionFrequency);
-            appendNumber(output, result.pPrime);
-            appendNumber(output, result.Gamma);
+            for (const Output& column : outputs)
+            {
+                output += ',';
+                output += column.value ? formatted(result.*column.value) : regimeName(result.regime);
+            }
             output += '\n';
         }
         catch (const InputError& error)
         {
-            throw TableError(describe(error, row));
+            // Named by the row, and by its column where the core's name differs
+            std::string where = "row " + std::to_string(row);
+            for (const Column& column : columns)
+            {
+                if (column.parameter && error.parameter() == column.parameter)
+                {
+                    where += std::string(" (column ") + column.name + ")";
+                }
+            }
+            throw TableError(where + ": " + error.what());
         }
-    }
-    if (input.bad())
-    {
-        throw TableError("reading the input failed");
     }
     return output;
 }
@@ -526,8 +374,7 @@ void writeAtomically(const std::string& path, const std::string& text)
     {
         throw TableError
         (
-            "cannot create a temporary file beside " + path + ": "
-          + std::strerror(errno)
+            "cannot create a temporary file beside " + path + ": " + std::strerror(errno)
         );
     }
     std::FILE* file = fdopen(descriptor, "w");
@@ -557,13 +404,20 @@ void writeAtomically(const std::string& path, const std::string& text)
     }
 }
 
+
+int usageError(const std::string& message)
+{
+    std::fprintf(stderr, "%s: error: %s\n\n", programName, message.c_str());
+    printUsage(stderr);
+    return 2;
+}
+
 } // End anonymous namespace
 
 
 int main(int argc, char* argv[])
 {
-    std::string inputPath;
-    std::string outputPath;
+    std::string inputPath, outputPath;
     for (int i = 1; i < argc; ++i)
     {
         const std::string argument = argv[i];
@@ -572,62 +426,35 @@ int main(int argc, char* argv[])
             printUsage(stdout);
             return 0;
         }
-        if
-        (
-            (argument == "-input" || argument == "--input"
-          || argument == "-output" || argument == "--output")
-         && i + 1 < argc
-        )
+        std::string* path =
+            argument == "-input" || argument == "--input" ? &inputPath
+          : argument == "-output" || argument == "--output" ? &outputPath
+          : nullptr;
+        if (!path || i + 1 == argc)
         {
-            (argument.find("input") != std::string::npos ? inputPath : outputPath) =
-                argv[++i];
-            continue;
+            return usageError("unexpected argument '" + argument + "'");
         }
-        std::fprintf
-        (
-            stderr, "%s: error: unexpected argument '%s'\n\n", programName,
-            argument.c_str()
-        );
-        printUsage(stderr);
-        return 2;
+        *path = argv[++i];
     }
     if (inputPath.empty() || outputPath.empty())
     {
-        std::fprintf
-        (
-            stderr, "%s: error: -input and -output are both required\n\n",
-            programName
-        );
-        printUsage(stderr);
-        return 2;
+        return usageError("-input and -output are both required");
     }
 
     try
     {
         std::ifstream input(inputPath.c_str(), std::ios::binary);
-        if (!input)
-        {
-            throw TableError
-            (
-                std::string("cannot read: ") + std::strerror(errno)
-            );
-        }
+        if (!input) throw TableError(std::string("cannot read: ") + std::strerror(errno));
         long nRows = 0;
-        const std::string output = evaluateTable(input, nRows);
-        writeAtomically(outputPath, output);
+        writeAtomically(outputPath, evaluateTable(input, nRows));
         std::fprintf
         (
-            stderr, "%s: evaluated %ld states into %s\n", programName, nRows,
-            outputPath.c_str()
+            stderr, "%s: evaluated %ld states into %s\n", programName, nRows, outputPath.c_str()
         );
     }
     catch (const TableError& error)
     {
-        std::fprintf
-        (
-            stderr, "%s: error: %s: %s\n", programName, inputPath.c_str(),
-            error.what()
-        );
+        std::fprintf(stderr, "%s: error: %s: %s\n", programName, inputPath.c_str(), error.what());
         return 2;
     }
     catch (const std::exception& error)
