@@ -60,7 +60,10 @@ BAD_COEFFICIENTS = {
     "tolerance-above": ({"+tolerance": "0.5"}, "tolerance = 0.5 is out of range"),
     "maxIterations-zero": ({"+maxIterations": "0"}, "maxIterations = 0 is out of range"),
     "maxIterations-above": ({"+maxIterations": "100000"}, "maxIterations = 1e+05 is out of range"),
-    "effects-all-and-more": ({"effects": "(all friction)"}, "effects contains the unknown word all"),
+    "effects-all-and-more": (
+        {"effects": "(all friction)"},
+        "effects = 'all+friction' is out of range; admissible: all, none or names joined by + from",
+    ),
     "radialDistribution-number": (
         {"radialDistribution": "3"},
         "compliantSpheresCoeffs.radialDistribution at line",

@@ -352,11 +352,14 @@ BAD_COEFFICIENTS = {
     "missing-e": ({"e": None}, "missing keyword e "),
     "e-above-one": ({"e": "1.5"}, "e = 1.5 is out of range; admissible: 0 < e < 1"),
     "negative-mu": ({"mu": "-1"}, "mu = -1 is out of range; admissible: mu >= 0"),
-    "missing-kn-with-compliance": ({"kn": None}, "missing keyword kn (or E)"),
+    "missing-kn-with-compliance": (
+        {"kn": None},
+        "missing keyword kn: kn = nan is out of range; admissible: kn > 0 [N/m] (or E > 0 [Pa])",
+    ),
     "phic-above-range": ({"+phic": "0.7"}, "phic = 0.7 is out of range; admissible: 0.49 < phic < 0.64"),
     "unknown-effect": (
         {"effects": "(friction frobnication)"},
-        "effects contains the unknown word frobnication",
+        "(unknown effect 'frobnication')",
     ),
     "contactNetwork-without-compliance": (
         {"effects": "(contactNetwork)", "kn": None},
@@ -372,7 +375,7 @@ BAD_COEFFICIENTS = {
         "effectiveRestitution = 'Walton' is out of range",
     ),
     "zero-nuMax": ({"nuMax": "0"}, "nuMax = 0 is out of range; admissible: nuMax > 0"),
-    "kn-and-E": ({"+E": "1e9"}, "are both given; admissible: exactly one of kn and E"),
+    "kn-and-E": ({"+E": "1e9"}, "E = 1e+09 is out of range; admissible: give kn or E, not both (kn = "),
     "misspelt-keyword": ({"+nuMAx": "10"}, "unknown keyword nuMAx"),
     # (either spelling: the core's formatNumber currently writes 2600 as 2.6e+03)
     "rhoP-not-the-phase-density": (

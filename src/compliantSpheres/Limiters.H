@@ -11,6 +11,8 @@
                       admissible > 0
           limitRigid  CFD mode: rigid spheres at phi >= phic are limited (and
                       reported collisional) instead of marked inadmissible
+        Limiters::cfd() are the defaults of a CFD model (the OpenFOAM
+        adapter): limitRigid on, nuMax = 1e3 m^2/s.
 \*---------------------------------------------------------------------------*/
 
 #ifndef compliantSpheres_Limiters_H
@@ -30,6 +32,17 @@ struct Limiters
     double phicGap = 1e-3;
     double nuMax = std::numeric_limits<double>::infinity();
     bool limitRigid = false;
+
+    //- The CFD model's defaults (docs/model-notes.md "Limiters"): rigid
+    //  spheres limited, not rejected; nu capped at 1e3 m^2/s, so that a
+    //  yield stress at rest (nu -> inf as u' -> 0) stays a finite viscosity
+    static Limiters cfd()
+    {
+        Limiters limiters;
+        limiters.nuMax = 1e3;
+        limiters.limitRigid = true;
+        return limiters;
+    }
 
     void check() const
     {

@@ -12,6 +12,8 @@
 
 #include "InputError.H"
 
+#include <cmath>
+
 namespace compliantSpheres
 {
 
@@ -19,6 +21,17 @@ struct SolveControls
 {
     double tolerance = 1e-14;
     int maxIterations = 100;
+
+    //- maxIterations from a real number read from input: checked before the
+    //  conversion to int, which could change the value the message reports
+    static int iterations(double value)
+    {
+        if (!(value >= 1 && value <= 10000) || value != std::floor(value))
+        {
+            throw InputError("maxIterations", value, "an integer in [1, 10000]");
+        }
+        return static_cast<int>(value);
+    }
 
     void check() const
     {

@@ -824,6 +824,15 @@ void testErrors()
     expectError("effectiveRestitution", [&]{ Closures::select("", "Walton"); });
     expectError("radialDistribution", [&]{ Closures none; none.radial = nullptr; none.check(); });
     expectError("epsilon", [&]{ checkEffectiveRestitution(-1.2, 0.05, 3, 1); });
+    expectError("maxIterations", [&]{ SolveControls::iterations(2.5); });
+    expectError("maxIterations", [&]{ SolveControls::iterations(0); });
+    check(SolveControls::iterations(7) == 7, "maxIterations 7 read as the integer 7");
+    check
+    (
+        Limiters::cfd().nuMax == 1e3 && Limiters::cfd().limitRigid
+     && Limiters::cfd().rcpGap == Limiters().rcpGap,
+        "CFD limiters: nuMax 1e3, limitRigid, other defaults kept"
+    );
     auto withLimiters = [&](void (*edit)(Limiters&))
     {
         Limiters limiters;

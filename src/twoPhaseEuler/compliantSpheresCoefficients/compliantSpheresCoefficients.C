@@ -9,16 +9,11 @@
 #include "Switch.H"
 
 #include <cmath>
-#include <limits>
-#include <sstream>
 
 // * * * * * * * * * * * * * * * Local Constants * * * * * * * * * * * * * * //
 
 namespace
 {
-
-//- nuMax default of the OpenFOAM model (docs/model-notes.md "Limiters"), m^2/s
-const Foam::scalar defaultNuMax = 1e3;
 
 //- Relative difference tolerated between rhoP and the phase density
 const Foam::scalar densityAgreement = 1e-6;
@@ -30,10 +25,6 @@ const char* const knownKeywords[] =
     "radialDistribution", "effectiveRestitution", "rcpGap", "phicGap",
     "nuMax", "tolerance", "maxIterations", "fullPressureGradient", "Prt"
 };
-
-const char* const effectNames =
-    "pairDistribution, friction, correlation, compliance, contactNetwork "
-    "(or the single word all or none)";
 
 std::string numberText(const Foam::scalar value)
 {
@@ -175,60 +166,43 @@ Foam::scalar Foam::compliantSpheresCoefficients::phaseProperty
 
 void Foam::compliantSpheresCoefficients::readEffects()
 {
-    // MODEL.md "The effects"; the full model unless told otherwise
+    // MODEL.md "The effects"; the full model unless told otherwise.  A word
+    // (all, none) or a word list; the core parses and checks the names, as
+    // the spelling names joined by '+' that it shares with the Python
+    // reference.
     if (!dict_.found("effects", keyType::LITERAL))
     {
         effects_ = ::compliantSpheres::Effects::all();
         return;
     }
-
     ITstream& is = dict_.lookup("effects", keyType::LITERAL);
-    wordList names;
-    if (is.size() == 1 && is[0].isWord())
-    {
-        names = wordList(1, is[0].wordToken());
-    }
-    else
-    {
-        names = dict_.get<wordList>("effects", keyType::LITERAL);
-    }
-
+    const wordList names =
+        is.size() == 1 && is[0].isWord()
+      ? wordList(1, is[0].wordToken())
+      : dict_.get<wordList>("effects", keyType::LITERAL);
     if (names.empty())
     {
+        // The core reads an empty spelling as "all": an empty list is an error
         fail
         (
             "effects",
             "effects = () is out of range; admissible: a list of "
-          + std::string(effectNames)
+          + std::string(::compliantSpheres::Effects::admissibleSpelling())
         );
     }
-
-    ::compliantSpheres::Effects effects;
+    std::string spelling;
     for (const word& name : names)
     {
-        if ((name == "all" || name == "none") && names.size() == 1)
-        {
-            effects =
-                name == "all"
-              ? ::compliantSpheres::Effects::all()
-              : ::compliantSpheres::Effects::none();
-        }
-        else if (name == "pairDistribution") effects.pairDistribution = true;
-        else if (name == "friction") effects.friction = true;
-        else if (name == "correlation") effects.correlation = true;
-        else if (name == "compliance") effects.compliance = true;
-        else if (name == "contactNetwork") effects.contactNetwork = true;
-        else
-        {
-            fail
-            (
-                "effects",
-                "effects contains the unknown word " + name
-              + "; admissible: " + effectNames
-            );
-        }
+        spelling += (spelling.empty() ? "" : "+") + name;
     }
-    effects_ = effects;
+    try
+    {
+        effects_ = ::compliantSpheres::Effects::parse(spelling);
+    }
+    catch (const ::compliantSpheres::InputError& error)
+    {
+        fail("effects", error.what());
+    }
 }
 
 
@@ -313,72 +287,40 @@ Foam::compliantSpheresCoefficients::compliantSpheresCoefficients
     dict_(dict),
     fullPressureGradient_(false)
 {
-    const scalar unset = std::numeric_limits<scalar>::quiet_NaN();
-
     checkKeywords();
     readEffects();
     readClosures();
 
-    // The spheres (MODEL.md "Symbols and inputs")
+    // The spheres (MODEL.md "Symbols and inputs"); the core checks the
+    // ranges, kn or E included, when model() constructs it
     material_.sigma = phaseProperty("sigma", phaseDiameter, "diameter", false);
     material_.rhoP = phaseProperty("rhoP", phaseDensity, "density", true);
     material_.e = required("e", "the normal coefficient of restitution, 0 < e < 1");
     material_.mu = required("mu", "the coefficient of sliding friction, mu >= 0");
-    material_.beta0 = optional("beta0", 0);
-    material_.kn = optional("kn", unset);
-    material_.youngsModulus = optional("E", unset);
-    material_.phic = optional("phic", unset);
+    material_.beta0 = optional("beta0", material_.beta0);
+    material_.kn = optional("kn", material_.kn);
+    material_.youngsModulus = optional("E", material_.youngsModulus);
+    material_.phic = optional("phic", material_.phic);
 
-    // kn or E: MODEL.md asks for exactly one when compliance is on
-    const bool knGiven = !std::isnan(material_.kn);
-    const bool youngsGiven = !std::isnan(material_.youngsModulus);
-    if (knGiven && youngsGiven)
-    {
-        fail
-        (
-            "E",
-            "kn = " + numberText(material_.kn) + " and E = "
-          + numberText(material_.youngsModulus)
-          + " are both given; admissible: exactly one of kn and E"
-        );
-    }
-    if (effects_.compliance && !knGiven && !youngsGiven)
-    {
-        fail
-        (
-            "kn",
-            "missing keyword kn (or E): the contact stiffness kn > 0 [N/m]"
-            " (or Young's modulus E > 0 [Pa]) is required when the effect"
-            " compliance is on"
-        );
-    }
-
-    // The CFD limiters (docs/model-notes.md "Limiters")
+    // The CFD limiters and their defaults (docs/model-notes.md "Limiters")
+    limiters_ = ::compliantSpheres::Limiters::cfd();
     limiters_.rcpGap = optional("rcpGap", limiters_.rcpGap);
     limiters_.phicGap = optional("phicGap", limiters_.phicGap);
-    limiters_.nuMax = optional("nuMax", defaultNuMax);
-    limiters_.limitRigid = true;
+    limiters_.nuMax = optional("nuMax", limiters_.nuMax);
 
     // The T solve (docs/model-notes.md "The T solve")
     solveControls_.tolerance = optional("tolerance", solveControls_.tolerance);
-    const scalar maxIterations =
-        optional("maxIterations", solveControls_.maxIterations);
-    // An integer: checked here, before the conversion to int could change
-    // the value the message reports (the core checks the same range)
-    if
-    (
-        !(maxIterations >= 1 && maxIterations <= 10000)
-     || maxIterations != std::floor(maxIterations)
-    )
+    try
     {
-        fail
+        solveControls_.maxIterations = ::compliantSpheres::SolveControls::iterations
         (
-            "maxIterations",
-            "maxIterations = " + numberText(maxIterations)
-          + " is out of range; admissible: an integer in [1, 10000]"
+            optional("maxIterations", solveControls_.maxIterations)
         );
     }
-    solveControls_.maxIterations = int(maxIterations);
+    catch (const ::compliantSpheres::InputError& error)
+    {
+        fail(error.parameter(), error.what());
+    }
 
     readFullPressureGradient();
 }
@@ -406,7 +348,16 @@ Foam::compliantSpheresCoefficients::model() const
         // (its message names them) and is reported on e.
         const word keyword =
             error.parameter() == "epsilon" ? word("e") : word(error.parameter());
-        fail(keyword, error.what());
+        // A value the dictionary does not give (kn with compliance on) is
+        // said to be missing, with the core's reason
+        const bool given =
+            dict_.found(keyword, keyType::LITERAL) || keyword == "sigma"
+         || keyword == "rhoP";
+        fail
+        (
+            keyword,
+            (given ? "" : "missing keyword " + keyword + ": ") + error.what()
+        );
     }
     return nullptr;
 }

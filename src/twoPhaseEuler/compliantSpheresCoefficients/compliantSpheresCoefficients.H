@@ -13,7 +13,13 @@ Description
     Every error is a FatalIOError on the dictionary that names the keyword,
     the value given and the admissible range (MODEL.md "Symbols and
     inputs"); the core's InputError is converted, so the words are the
-    same as those of the Python reference.
+    same as those of the Python reference.  The reader only reads: the
+    ranges (kn or E included), the effect names, the closure names and the
+    CFD defaults (Limiters::cfd()) are the core's.  What stays here is what
+    only a dictionary has: unknown keywords, missing required keywords, the
+    phase's diameter and density as defaults, and the fullPressureGradient
+    switch.  (Foam::Enum is not used for the closures: it maps a compile-time
+    enum, and the core's tables are the one list of names.)
 
     Keywords (SI units; MODEL.md symbols):
     \table
