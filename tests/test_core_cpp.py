@@ -15,6 +15,7 @@ import subprocess
 from pathlib import Path
 
 import pytest
+from cross_helpers import write_states as write_csv
 
 CXXFLAGS = ["-std=c++11", "-O2", "-Wall", "-Wextra", "-Werror", "-Wold-style-cast"]
 INPUT_HEADER = ["phi", "shear_rate", "kn", "rho_p", "sigma", "e", "mu", "effects", "radial", "restitution"]
@@ -98,15 +99,6 @@ def utility(project_root: Path, build_dir: Path) -> Path:
     """compliantSpheresEvaluate built with plain g++ (no OpenFOAM)."""
     source = "src/utilities/compliantSpheresEvaluate/compliantSpheresEvaluate.C"
     return compile_program(project_root, source, build_dir / "compliantSpheresEvaluate")
-
-
-def write_csv(path: Path, header: list[str], rows: list[list[str]]) -> Path:
-    """A plain CSV table."""
-    with open(path, "w", newline="") as handle:
-        writer = csv.writer(handle)
-        writer.writerow(header)
-        writer.writerows(rows)
-    return path
 
 
 def run(utility: Path, *arguments: str | Path) -> subprocess.CompletedProcess[str]:

@@ -11,7 +11,7 @@ import math
 from collections.abc import Callable
 from typing import NamedTuple
 
-from .errors import out_of_range
+from .errors import check_name, out_of_range
 
 
 def jenkins_zhang_2002(e: float, mu: float, beta0: float = 0.0) -> float:
@@ -54,9 +54,7 @@ DEFAULT_RESTITUTION = RESTITUTION_MODELS[0]
 
 def check_restitution_model(model: str) -> str:
     """Return model if it is a known closure name."""
-    if model not in RESTITUTION_CLOSURES:
-        raise out_of_range("restitution", model, " or ".join(RESTITUTION_MODELS))
-    return model
+    return check_name("restitution", model, RESTITUTION_CLOSURES)
 
 
 def effective_restitution(

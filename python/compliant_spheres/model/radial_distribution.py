@@ -12,7 +12,7 @@ from typing import NamedTuple
 
 import numpy as np
 
-from .errors import out_of_range
+from .errors import check_name
 
 FREEZING_POINT = 0.49  # φ where Torquato's form switches to the jamming branch
 # g0 of the dilute branch at φ = 0.49, g_CS(0.49) = 5.6916269… exactly, so that g0 is continuous
@@ -82,9 +82,7 @@ DEFAULT_RADIAL = RADIAL_MODELS[0]
 
 def check_radial_model(model: str) -> str:
     """Return model if it is a known closure name."""
-    if model not in RADIAL_DISTRIBUTIONS:
-        raise out_of_range("radial", model, " or ".join(RADIAL_MODELS))
-    return model
+    return check_name("radial", model, RADIAL_DISTRIBUTIONS)
 
 
 def radial_distribution(phi: np.ndarray, phic: float, model: str = DEFAULT_RADIAL) -> np.ndarray:
