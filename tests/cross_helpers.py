@@ -20,10 +20,11 @@ import pytest
 from compliant_spheres.table import OUTPUT_COLUMNS
 
 # Relative agreement of every output of the two codes at the same inputs. Both evaluate the same
-# formulas in double precision, written with the same operations but not always in the same order,
-# and the T solve stops at 1e-14 on T^½ (docs/model-notes.md "The T solve"); the worst difference
-# measured over the random states and the stress matrix is a few 1e-13 (near φc and 0.64, where
-# 1/(φc − φ) amplifies round-off), so 1e-10 leaves a margin and still catches any formula change.
+# formulas in double precision, not always in the same order, and the T solve stops at 1e-14 on
+# T^½ (docs/model-notes.md "The T solve"). Measured 2026-12-16 (g++ -O2, numpy): worst 7e-15 over
+# the 21,504 random states of test_cross_cpp_python.py and 4e-15 over the 166,960 stress-matrix
+# states. 1e-10 leaves room for other compilers and flags (fused multiply-add, -O3) and for the
+# amplification of round-off by 1/(φc − φ) near φc, and still catches any change of a formula.
 CROSS_TOLERANCE = 1e-10
 
 # The one looser comparison, and why: tests/test_openfoam_library.py compares the fields OpenFOAM
