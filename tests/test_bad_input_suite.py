@@ -24,7 +24,15 @@ import numpy as np
 import pytest
 from foam_helpers import add_entry, copy_case, run, set_entry
 
-from compliant_spheres.model import Closures, CompliantSpheres, Effects, Limiters, Material, SolveControls
+from compliant_spheres.model import (
+    RADIAL_MODELS,
+    Closures,
+    CompliantSpheres,
+    Effects,
+    Limiters,
+    Material,
+    SolveControls,
+)
 from compliant_spheres.openfoam.read import read_fields
 from compliant_spheres.scenes import scene_from_dict
 
@@ -52,7 +60,10 @@ BAD_COEFFICIENTS = {
     "tolerance-above": ({"+tolerance": "0.5"}, "tolerance = 0.5 is out of range"),
     "maxIterations-zero": ({"+maxIterations": "0"}, "maxIterations = 0 is out of range"),
     "maxIterations-above": ({"+maxIterations": "100000"}, "maxIterations = 1e+05 is out of range"),
-    "effects-all-and-more": ({"effects": "(all friction)"}, "effects contains the unknown word all"),
+    "effects-all-and-more": (
+        {"effects": "(all friction)"},
+        "effects = 'all+friction' is out of range; admissible: all, none or names joined by + from",
+    ),
     "radialDistribution-number": (
         {"radialDistribution": "3"},
         "compliantSpheresCoeffs.radialDistribution at line",
@@ -136,7 +147,7 @@ PYTHON_CASES = {
         "0 <= phi < 1",
     ),
     "effect-to-drop": (lambda: Effects.all().without("gravity"), "effect = 'gravity'", "pairDistribution"),
-    "closure-radial": (lambda: Closures(radial=""), "radial = ''", "seed or Torquato"),
+    "closure-radial": (lambda: Closures(radial=""), "radial = ''", " or ".join(RADIAL_MODELS)),
     "stiffness-for-compliance": (
         lambda: CompliantSpheres(Material(1e-3, 2500.0, 0.7, 0.5), Effects.parse("compliance")),
         "kn = None",

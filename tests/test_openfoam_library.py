@@ -19,6 +19,7 @@ from dataclasses import dataclass
 from pathlib import Path
 
 import pytest
+from cross_helpers import FIELD_TOLERANCE
 from foam_helpers import (
     add_entry,
     all_finite,
@@ -29,12 +30,14 @@ from foam_helpers import (
     set_entry,
 )
 
+from compliant_spheres.model import RADIAL_MODELS
+
 CELLS = 20
 WALL_SPEED = 0.2  # m/s, the top wall (tests/cases/couette/0/U.*)
 GAP = 0.02  # m, between the walls
 SHEAR_RATE = WALL_SPEED / GAP  # u' = 10 1/s
 TIME_STEPS = 20  # endTime / deltaT of the case
-RELATIVE_TOLERANCE = 1e-6
+RELATIVE_TOLERANCE = FIELD_TOLERANCE  # fields vs the reference at the nominal state (cross_helpers.py)
 
 # compliantSpheresCoeffs of the case (constant/turbulenceProperties.particles)
 SIGMA = 1e-3  # the phase's diameter, the default of sigma
@@ -349,11 +352,14 @@ BAD_COEFFICIENTS = {
     "missing-e": ({"e": None}, "missing keyword e "),
     "e-above-one": ({"e": "1.5"}, "e = 1.5 is out of range; admissible: 0 < e < 1"),
     "negative-mu": ({"mu": "-1"}, "mu = -1 is out of range; admissible: mu >= 0"),
-    "missing-kn-with-compliance": ({"kn": None}, "missing keyword kn (or E)"),
+    "missing-kn-with-compliance": (
+        {"kn": None},
+        "missing keyword kn: kn = nan is out of range; admissible: kn > 0 [N/m] (or E > 0 [Pa])",
+    ),
     "phic-above-range": ({"+phic": "0.7"}, "phic = 0.7 is out of range; admissible: 0.49 < phic < 0.64"),
     "unknown-effect": (
         {"effects": "(friction frobnication)"},
-        "effects contains the unknown word frobnication",
+        "(unknown effect 'frobnication')",
     ),
     "contactNetwork-without-compliance": (
         {"effects": "(contactNetwork)", "kn": None},
@@ -362,14 +368,14 @@ BAD_COEFFICIENTS = {
     ),
     "unknown-radial-distribution": (
         {"radialDistribution": "CarnahanStarling"},
-        "radialDistribution = 'CarnahanStarling' is out of range; admissible: seed or Torquato",
+        "radialDistribution = 'CarnahanStarling' is out of range; admissible: " + " or ".join(RADIAL_MODELS),
     ),
     "unknown-effective-restitution": (
         {"effectiveRestitution": "Walton"},
         "effectiveRestitution = 'Walton' is out of range",
     ),
     "zero-nuMax": ({"nuMax": "0"}, "nuMax = 0 is out of range; admissible: nuMax > 0"),
-    "kn-and-E": ({"+E": "1e9"}, "are both given; admissible: exactly one of kn and E"),
+    "kn-and-E": ({"+E": "1e9"}, "E = 1e+09 is out of range; admissible: give kn or E, not both (kn = "),
     "misspelt-keyword": ({"+nuMAx": "10"}, "unknown keyword nuMAx"),
     # (either spelling: the core's formatNumber currently writes 2600 as 2.6e+03)
     "rhoP-not-the-phase-density": (

@@ -21,6 +21,8 @@ from typing import TextIO
 import numpy as np
 
 from .model import Closures, CompliantSpheres, Effects, Material
+from .model.effective_restitution import DEFAULT_RESTITUTION
+from .model.radial_distribution import DEFAULT_RADIAL
 from .model.rheology import check_state
 
 INPUT_COLUMNS: tuple[str, ...] = (
@@ -48,11 +50,12 @@ OUTPUT_COLUMNS: tuple[str, ...] = (
     "regime",
     "collision_frequency",
     "pPrime",
+    "Gamma",  # appended last: the columns before it keep their order and meaning
 )
 
 
 CHUNK_ROWS = 50_000  # rows evaluated at a time: memory stays bounded for any table length
-FINITE_COLUMNS: tuple[str, ...] = ("T", "p", "s", "ratio", "L", "collision_frequency", "pPrime")
+FINITE_COLUMNS: tuple[str, ...] = ("T", "p", "s", "ratio", "L", "collision_frequency", "pPrime", "Gamma")
 
 
 class RowError(ValueError):
@@ -81,8 +84,8 @@ def _model_key(row: dict[str, str]) -> tuple:
         _number(row, "beta0", 0.0),
         _number(row, "phic", None),
         (row.get("effects") or "all").strip() or "all",
-        (row.get("radial") or "seed").strip() or "seed",
-        (row.get("restitution") or "JenkinsZhang2002").strip() or "JenkinsZhang2002",
+        (row.get("radial") or "").strip() or DEFAULT_RADIAL,
+        (row.get("restitution") or "").strip() or DEFAULT_RESTITUTION,
     )
 
 
@@ -222,6 +225,7 @@ def evaluate_rows(rows: Sequence[dict[str, str]], first_row: int = 1) -> list[di
             "regime": out.regime,
             "collision_frequency": out.collision_frequency,
             "pPrime": out.p_prime,
+            "Gamma": out.Gamma,
         }
         _check_finite(columns, [rows[m] for m in members], [m + first_row for m in members])
         for position, index in enumerate(members):

@@ -28,12 +28,10 @@
 #include "CorrelationLength.H"
 #include "CriticalVolumeFraction.H"
 #include "Effects.H"
-#include "EffectiveRestitution.H"
 #include "InputError.H"
 #include "Limiters.H"
 #include "Material.H"
 #include "PairCorrection.H"
-#include "RadialDistribution.H"
 #include "Regime.H"
 #include "Result.H"
 #include "SolveControls.H"
@@ -102,10 +100,7 @@ class Model
         {
             if (!effects.friction) return m.e;                  // effect off: eps = e
             const double epsilon =
-                compliantSpheres::effectiveRestitution
-                (
-                    closures.restitution, m.e, m.mu, m.beta0
-                );
+                closures.restitution->epsilon(m.e, m.mu, m.beta0);
             checkEffectiveRestitution(epsilon, m.e, m.mu, m.beta0);
             return epsilon;
         }
@@ -225,7 +220,7 @@ public:
 
     // Evaluation
 
-        //- T, p, s, s/p, L, regime, f, pPrime, nu at (phi, u', div(u)).
+        //- T, p, s, s/p, L, regime, f, pPrime, nu, Gamma at (phi, u', div(u)).
         //  Throws InputError for phi outside [0, 1), u' < 0 or not finite,
         //  div(u) not finite; rigid spheres at phi >= phic give regime
         //  inadmissible and NaN outputs unless limiters.limitRigid.
@@ -345,8 +340,8 @@ public:
                 stresses = collisionalStresses
                 (
                     stress_, phi, shearRate, x,
-                    g0(closures_.radial, phiG, phic_),
-                    g0Prime(closures_.radial, phiG, phic_)
+                    closures_.radial->g0(phiG, phic_),
+                    closures_.radial->g0Prime(phiG, phic_)
                 );
             }
             result.p = stresses.p;
@@ -354,6 +349,11 @@ public:
             result.collisionFrequency = stresses.collisionFrequency;
             result.pPrime = stresses.pPrime;
             result.nu = stresses.nu;
+            result.Gamma = dissipationRate
+            (
+                stress_, result.regime == Regime::jammed ? phic_ : phi,
+                lengthRatio, result.T, result.collisionFrequency
+            );
             if (result.nu > limiters_.nuMax)
             {
                 result.nu = limiters_.nuMax;

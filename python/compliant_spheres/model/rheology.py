@@ -17,29 +17,33 @@ from .correlation_length import (
     temperature_coefficient,
 )
 from .critical_volume_fraction import critical_volume_fraction
-from .effective_restitution import RESTITUTION_MODELS, effective_restitution
+from .effective_restitution import DEFAULT_RESTITUTION, check_restitution_model, effective_restitution
 from .effects import Effects
 from .errors import out_of_range
 from .material import Material
 from .pair_correction import pair_correction
-from .radial_distribution import check_radial_model, radial_distribution, radial_distribution_prime
+from .radial_distribution import (
+    DEFAULT_RADIAL,
+    check_radial_model,
+    radial_distribution,
+    radial_distribution_prime,
+)
 from .result import Result
-from .stresses import SQRT_PI, StressCoefficients, collisional_stresses, jammed_stresses
+from .stresses import SQRT_PI, StressCoefficients, collisional_stresses, dissipation_rate, jammed_stresses
 from .temperature_solve import BalanceCoefficients, solve_fluctuation_velocity
 
 
 @dataclass(frozen=True)
 class Closures:
-    """The selectable closures of MODEL.md."""
+    """The selected closure of each family of MODEL.md (names from the families' tables)."""
 
-    radial: str = "seed"
-    restitution: str = "JenkinsZhang2002"
+    radial: str = DEFAULT_RADIAL
+    restitution: str = DEFAULT_RESTITUTION
 
     def __post_init__(self) -> None:
         """Reject unknown closure names."""
         check_radial_model(self.radial)
-        if self.restitution not in RESTITUTION_MODELS:
-            raise out_of_range("restitution", self.restitution, " or ".join(RESTITUTION_MODELS))
+        check_restitution_model(self.restitution)
 
 
 class CompliantSpheres:
@@ -80,7 +84,7 @@ class CompliantSpheres:
         )
 
     def evaluate(self, phi, shear_rate, div_u=0.0) -> Result:
-        """T, p, s, s/p, L, regime, f, pPrime and ν for states (φ, u', ∇·u), broadcast."""
+        """T, p, s, s/p, L, regime, f, pPrime, ν and Γ for states (φ, u', ∇·u), broadcast."""
         phi, shear_rate, div_u = check_state(phi, shear_rate, div_u)
         shape = phi.shape  # computed on flat arrays, returned in the broadcast shape
         phi, shear_rate, div_u = phi.ravel(), shear_rate.ravel(), div_u.ravel()
@@ -130,6 +134,9 @@ class CompliantSpheres:
             nu = np.minimum(nu, lim.nu_max)
         ratio = self.stress.stress_ratio_factor * fluctuation_ratio  # s/p = η in every regime
         temperature = x**2
+        gamma = dissipation_rate(
+            self.stress, np.where(jammed, self.phic, phi), length, temperature, out.collision_frequency
+        )
         regime = np.where(jammed, "jammed", np.where(inadmissible, "inadmissible", "collisional"))
         rcp_limited = (phi > RANDOM_CLOSE_PACKING - lim.rcp_gap) & fx.correlation & ~inadmissible
 
@@ -154,6 +161,7 @@ class CompliantSpheres:
             collision_frequency=shaped(admissible(out.collision_frequency)),
             p_prime=shaped(admissible(out.p_prime)),
             nu=shaped(admissible(nu)),
+            Gamma=shaped(admissible(gamma)),
             rcp_limited=shaped(rcp_limited),
             rigid_limited=shaped(rigid_limited),
             nu_capped=shaped(nu_capped & ~inadmissible),

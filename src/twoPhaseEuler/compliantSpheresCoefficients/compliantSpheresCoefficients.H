@@ -13,7 +13,13 @@ Description
     Every error is a FatalIOError on the dictionary that names the keyword,
     the value given and the admissible range (MODEL.md "Symbols and
     inputs"); the core's InputError is converted, so the words are the
-    same as those of the Python reference.
+    same as those of the Python reference.  The reader only reads: the
+    ranges (kn or E included), the effect names, the closure names and the
+    CFD defaults (Limiters::cfd()) are the core's.  What stays here is what
+    only a dictionary has: unknown keywords, missing required keywords, the
+    phase's diameter and density as defaults, and the fullPressureGradient
+    switch.  (Foam::Enum is not used for the closures: it maps a compile-time
+    enum, and the core's tables are the one list of names.)
 
     Keywords (SI units; MODEL.md symbols):
     \table
@@ -27,8 +33,8 @@ Description
         E                    | Young's modulus [Pa], > 0        | (kn or E)
         phic                 | critical volume fraction         | phic(mu)
         effects              | word list or all/none            | all
-        radialDistribution   | seed | Torquato                  | seed
-        effectiveRestitution | JenkinsZhang2002 | ChialvoSundaresan2013 | JenkinsZhang2002
+        radialDistribution   | a name of its closure table      | first row
+        effectiveRestitution | a name of its closure table      | first row
         rcpGap               | delta below 0.64 for B           | 1e-4
         phicGap              | gap below phic for rigid g0      | 1e-3
         nuMax                | cap on nu [m^2/s]                | 1e3
@@ -36,6 +42,9 @@ Description
         tolerance            | T-solve tolerance                | 1e-14
         maxIterations        | T-solve iteration cap            | 100
     \endtable
+    The closure names are those of the core's tables
+    (src/compliantSpheres/closures; MODEL.md "Closures"); a wrong name is
+    an error listing them.
     kn or E (exactly one) is required when `compliance` is on. `Prt` is
     accepted too (read by OpenFOAM's EddyDiffusivity); any other keyword is
     an error, so that a misspelt optional keyword cannot pass unnoticed.
