@@ -50,6 +50,22 @@ wmakeTarget()
     local kind=""
     case "$target" in (*.so) kind=libso ;; esac
 
+    # Dependency files naming a header that is gone (moved or removed by an update of the
+    # checkout) stop make with "No rule to make target": drop that target's objects to rebuild.
+    local objects="$dir/Make/$WM_OPTIONS"
+    if [ -d "$objects" ]
+    then
+        local header
+        for header in $(cat $(find "$objects" -name '*.dep') /dev/null | tr ' \\' '\n\n' | grep '\.H$' | grep -v '^\$' | sort -u)
+        do
+            if [ ! -e "$dir/$header" ] && [ ! -e "$header" ]
+            then
+                rm -rf "$objects" "$dir/lnInclude"
+                break
+            fi
+        done
+    fi
+
     if ! wmake $kind "$dir" > "$log" 2>&1 || [ ! -e "$target" ]
     then
         echo "compliantSpheres: building $name failed; the end of $log:" 1>&2

@@ -10,7 +10,15 @@ import math
 from dataclasses import dataclass, field, fields
 from typing import Any
 
-from ..model import Closures, CompliantSpheres, Limiters, Material, SolveControls
+from ..model import (
+    RADIAL_MODELS,
+    RESTITUTION_MODELS,
+    Closures,
+    CompliantSpheres,
+    Limiters,
+    Material,
+    SolveControls,
+)
 from ..model.planner import PlanSpec
 
 
@@ -61,8 +69,8 @@ class ModelOptions:
     """Effects, closures, limiters and T-solve controls of the particle model."""
 
     effects: str = "all"
-    radial: str = "seed"
-    restitution: str = "JenkinsZhang2002"
+    radial: str = RADIAL_MODELS[0]  # each closure table's first row is its default
+    restitution: str = RESTITUTION_MODELS[0]
     nu_max: float = 1e3
     rcp_gap: float = 1e-4
     phic_gap: float = 1e-3

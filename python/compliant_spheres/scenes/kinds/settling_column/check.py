@@ -4,8 +4,8 @@ The comparison the settledBed tutorial and hard case (2) assert: in the bed's in
 top by `TOP_CELLS` cells) |φ_CFD − φ_ref| ≤ `PHI_TOLERANCE`, the slope dφ/dy over the middle of the
 bed within `SLOPE_TOLERANCE` of the reference's (the elastic physics: dφ/dy = −(ρp − ρ_air) g φ /
 ((π/8) E)) or, for a bed so stiff that φ(y) is nearly flat, a slope error that moves φ across the
-bed by less than the φ tolerance, the bed top (where φ falls through φc/2) within `TOP_CELLS` cells, the particle
-volume conserved.
+bed by less than the φ tolerance, the bed top (where φ falls through φc/2) within `TOP_CELLS`
+cells, the particle volume conserved.
 """
 
 from __future__ import annotations
