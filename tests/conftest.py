@@ -1,4 +1,11 @@
-"""Shared fixtures: the project root and the OpenFOAM environment of etc/bashrc."""
+"""Shared fixtures (the project root, the OpenFOAM environment of etc/bashrc) and the test kinds.
+
+Each test is marked with the kind of its folder: unit (the Python reference, scenes, planners,
+CLI, no solver; `./Alltest -m unit`, seconds), cross (C++ core = Python reference), openfoam (real
+twoPhaseEulerFoam runs), tutorials (shortened tutorials) and dem (LAMMPS). A test that needs more
+than its folder says carries its own kind marker (e.g. `@pytest.mark.openfoam` in unit/), which
+then replaces the folder's.
+"""
 
 from __future__ import annotations
 
@@ -9,6 +16,30 @@ from pathlib import Path
 import pytest
 
 PROJECT_ROOT = Path(__file__).resolve().parent.parent
+KINDS = {
+    "unit": "the Python reference, scenes, planners and CLI: no solver, no compiler (seconds)",
+    "cross": "the C++ core against the Python reference (g++ builds of the core)",
+    "openfoam": "real twoPhaseEulerFoam runs with the library",
+    "tutorials": "shortened runs of the tutorials, with their checks",
+    "dem": "LAMMPS DEM runs",
+}
+
+
+def pytest_configure(config: pytest.Config) -> None:
+    """Register the kinds as markers (`-m unit`, `-m "not dem"`)."""
+    for name, text in KINDS.items():
+        config.addinivalue_line("markers", f"{name}: {text}")
+
+
+def pytest_collection_modifyitems(items: list[pytest.Item]) -> None:
+    """Mark each test with its folder's kind unless it carries a kind of its own."""
+    for item in items:
+        if any(item.get_closest_marker(name) for name in KINDS):
+            continue
+        folder = Path(item.path).resolve().relative_to(PROJECT_ROOT / "tests").parts[0]
+        if folder not in KINDS:
+            raise pytest.UsageError(f"{item.path}: tests live in one of tests/{{{','.join(KINDS)}}}/")
+        item.add_marker(folder)
 
 
 @pytest.fixture(scope="session")

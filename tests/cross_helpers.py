@@ -27,7 +27,7 @@ from compliant_spheres.table import OUTPUT_COLUMNS
 # amplification of round-off by 1/(φc − φ) near φc, and still catches any change of a formula.
 CROSS_TOLERANCE = 1e-10
 
-# The one looser comparison, and why: tests/test_openfoam_library.py compares the fields OpenFOAM
+# The one looser comparison, and why: tests/openfoam/test_openfoam_library.py compares the fields OpenFOAM
 # wrote with the Python reference at the *nominal* state of the case (φ, u' = wall speed/gap), not
 # at the same inputs: the solver's u' is fvc::grad of a solved velocity field, which is linear only
 # to the solver's tolerance (that test asserts U to this tolerance too). The core's arithmetic is

@@ -1,6 +1,6 @@
 """Running Debian's OpenFOAM on small cases from the tests, and reading what it wrote.
 
-Used by tests/test_openfoam_library.py. The environment is conftest.py's ``foam_env``
+Used by tests/openfoam/test_openfoam_library.py. The environment is conftest.py's ``foam_env``
 (os.environ after sourcing etc/bashrc); nothing here mocks OpenFOAM.
 """
 

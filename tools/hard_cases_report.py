@@ -32,26 +32,28 @@ from compliant_spheres.table import INPUT_COLUMNS, evaluate_rows
 
 ROOT = Path(__file__).resolve().parent.parent  # the checkout this tool is part of
 CASES_DIR = ROOT / "tests" / "hard_cases"
-CROSS_STRIDE = 250  # as tests/test_stress_matrix.py
-COMPARED = ("T", "p", "s", "ratio", "L", "collision_frequency", "pPrime")
+sys.path.insert(0, str(ROOT / "tests"))  # the tests' one C++ = Python comparison and its tolerance
+from cross_helpers import COMPARED, CROSS_TOLERANCE, relative_difference  # noqa: E402
+
+CROSS_STRIDE = 250  # as tests/cross/test_stress_matrix.py
 BAD_INPUT_TESTS = {
     # kind: (test file, pytest -k expression or None)
     "compliantSpheresCoeffs keyword (FOAM FATAL IO ERROR)": [
-        ("tests/test_openfoam_library.py", "bad_coefficient or missing_coefficient"),
-        ("tests/test_bad_input_suite.py", "test_bad_coefficient"),
+        ("tests/openfoam/test_openfoam_library.py", "bad_coefficient or missing_coefficient"),
+        ("tests/openfoam/test_bad_input_suite.py", "test_bad_coefficient"),
     ],
     "Python argument (ValueError)": [
-        ("tests/test_model_bad_input.py", None),
-        ("tests/test_bad_input_suite.py", "test_bad_python_argument"),
+        ("tests/unit/test_model_bad_input.py", None),
+        ("tests/openfoam/test_bad_input_suite.py", "test_bad_python_argument"),
     ],
     "scene file (error before any case is written)": [
-        ("tests/test_harness_integration.py", "bad_scene or malformed"),
-        ("tests/test_scene.py", "unknown_kind"),
-        ("tests/test_bad_input_suite.py", "test_bad_scene_value or duplicated_key"),
+        ("tests/openfoam/test_harness_integration.py", "bad_scene or malformed"),
+        ("tests/unit/test_scene.py", "unknown_kind"),
+        ("tests/openfoam/test_bad_input_suite.py", "test_bad_scene_value or duplicated_key"),
     ],
     "interrupted run (SIGINT/SIGTERM; resume)": [
-        ("tests/test_harness_integration.py", "interrupted_sweep"),
-        ("tests/test_bad_input_suite.py", "interrupted_run or resume_refuses or results_unasked"),
+        ("tests/openfoam/test_harness_integration.py", "interrupted_sweep"),
+        ("tests/openfoam/test_bad_input_suite.py", "interrupted_run or resume_refuses or results_unasked"),
     ],
 }
 
@@ -78,14 +80,6 @@ def cpp_utility(workdir: Path) -> Path:
     return target
 
 
-def _difference(a: str, b: str) -> float:
-    """Relative difference of two CSV numbers (0 if equal, both NaN included)."""
-    x, y = float(a), float(b)
-    if x == y or (x != x and y != y):
-        return 0.0
-    return abs(x - y) / max(abs(x), abs(y))
-
-
 def cross_check() -> CrossResult:
     """Every CROSS_STRIDE-th matrix state through the C++ utility and the Python CSV evaluator."""
     rows = matrix.csv_rows(CROSS_STRIDE)
@@ -104,9 +98,9 @@ def cross_check() -> CrossResult:
     disagreements, largest, regimes = 0, 0.0, {}
     for ours, theirs in zip(cpp, python, strict=True):
         regimes[ours["regime"]] = regimes.get(ours["regime"], 0) + 1
-        worst = max(_difference(ours[name], theirs[name]) for name in COMPARED)
+        worst = max(relative_difference(float(ours[name]), float(theirs[name])) for name in COMPARED)
         largest = max(largest, worst)
-        disagreements += worst > 1e-10 or ours["regime"] != theirs["regime"]
+        disagreements += worst > CROSS_TOLERANCE or ours["regime"] != theirs["regime"]
     return CrossResult(len(rows), disagreements, largest, regimes)
 
 
@@ -178,13 +172,15 @@ def render(
         "",
         "Issue 5. Regenerate this page with `.venv/bin/python tools/hard_cases_report.py` (1.5–5 minutes",
         "here: it reruns everything below; the same checks run in `./Alltest` through",
-        "tests/test_stress_matrix.py, tests/test_hard_cases.py, tests/test_tutorial_settled_bed.py and",
-        "tests/test_bad_input_suite.py).",
+        "tests/cross/test_stress_matrix.py, tests/openfoam/test_hard_cases.py,",
+        "tests/openfoam/test_stiff_grains.py, tests/tutorials/test_tutorial_settled_bed.py and",
+        "tests/openfoam/test_bad_input_suite.py).",
         "",
         "## 1. Pointwise stress matrix",
         "",
         f"Python reference: **{summary.states:,} states** of **{summary.models:,} models** —",
-        f"24 effect sets × 4 closure pairs × e ∈ {matrix.RESTITUTIONS} × μ ∈ {matrix.FRICTIONS}",
+        f"24 effect sets × {len(matrix.CLOSURES)} closure pairs × e ∈ {matrix.RESTITUTIONS}",
+        f"× μ ∈ {matrix.FRICTIONS}",
         f"× κ* ∈ 1e1 … 1e11 (11, compliant sets), on {len(matrix.PHIS)} φ (0 … 0.7, both sides of",
         "each φc(μ), of 0.49, of 0.64 − rcpGap and of 0.64)",
         f"× u' ∈ {matrix.SHEAR_RATES} × ∇·u ∈ {matrix.DIVERGENCES} (dimensionless materials,",
@@ -214,11 +210,11 @@ def render(
         f"C++ core = Python: every {CROSS_STRIDE}th state of the matrix, **{cross.states:,} states**,",
         "through",
         "`compliantSpheresEvaluate -input/-output` and `compliant-spheres evaluate --input/--output`:",
-        f"**{cross.disagreements} disagreements** beyond 1e-10 relative (largest difference",
+        f"**{cross.disagreements} disagreements** beyond {CROSS_TOLERANCE:g} relative (largest difference",
         f"{cross.largest_difference:.2g}); regimes {cross.regimes}. The CSV contract has no limiter",
         "columns: the rcp-limited and ν-capped states derived from the C++ outputs (φ > 0.64 − rcpGap with",
         "correlation on; s > ν_max ρp φ u' where u' > 0 and φ > 0) equal the Python reference's counts",
-        "(tests/test_stress_matrix.py); the CFD logs' counts are compared in part 2.",
+        "(tests/cross/test_stress_matrix.py); the CFD logs' counts are compared in part 2.",
         "",
         "## 2. CFD hard cases",
         "",
@@ -291,7 +287,7 @@ FAULTS_HEADING = "## 4. Faults and abuse"
 
 
 def kept_sections(page: Path) -> str:
-    """Section 4 of the existing page (its cases are asserted by tests/test_fault_and_abuse.py and
+    """Section 4 of the existing page (its cases are asserted by tests/openfoam/test_fault_and_abuse.py and
     written by hand): kept as it is when the measured sections 1-3 are regenerated."""
     text = page.read_text() if page.is_file() else ""
     return text[text.index(FAULTS_HEADING) :] if FAULTS_HEADING in text else ""

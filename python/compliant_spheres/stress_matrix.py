@@ -4,7 +4,7 @@ Every valid effect set (24) × every pair of closures of the two tables × e × 
 sets only) defines one model; each model is evaluated on φ × u' × ∇·u. The φ axis holds both
 sides of every φc of the μ axis, of 0.49 (where Torquato's g0 changes branch), of
 0.64 − rcpGap and of 0.64. The same states (a stride of them) go through the C++ core via the
-CSV contract (tests/test_stress_matrix.py). Dimensionless materials: ρp = σ = 1, kn = κ*, so
+CSV contract (tests/cross/test_stress_matrix.py). Dimensionless materials: ρp = σ = 1, kn = κ*, so
 κ* is the stiffness at u' = 1 and the u' axis spans κ*(u') = κ*/u'² far beyond 1e1..1e11.
 """
 

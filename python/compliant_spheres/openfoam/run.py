@@ -28,6 +28,15 @@ _LIVE: set[subprocess.Popen] = set()
 _LIVE_LOCK = threading.Lock()
 
 
+def solver_environment() -> dict[str, str]:
+    """The OpenFOAM environment with floating-point traps off (FOAM_SIGFPE=false): a flow that
+    leaves the model's domain then reaches the library's own check at the end of the step, which
+    stops the run naming the cell, the field and the likely cause (the elastic time step), before
+    anything of it is written; with the trap on, Debian's solver dies earlier, in its drag model,
+    with a stack trace."""
+    return {**foam_environment(), "FOAM_SIGFPE": "false"}
+
+
 def terminate_all() -> None:
     """Stop every child this process started and that still runs (on an interrupt)."""
     with _LIVE_LOCK:
@@ -87,7 +96,7 @@ def run_step(
         process = subprocess.Popen(
             list(command),
             cwd=case,
-            env=foam_environment(),
+            env=solver_environment(),
             stdout=subprocess.PIPE,
             stderr=subprocess.STDOUT,
             text=True,

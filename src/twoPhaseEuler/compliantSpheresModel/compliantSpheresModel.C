@@ -144,6 +144,83 @@ Foam::RASModels::compliantSpheresModel::evaluate
 }
 
 
+void Foam::RASModels::compliantSpheresModel::checkAdmissible() const
+{
+    const volScalarField& alpha = this->alpha_;
+    const volVectorField& U = this->U_;
+
+    // The first offending cell: alpha out of [0, 1) beyond round-off
+    // (MULES keeps it in [0, alphaMax]; the implicit particle-pressure
+    // correction may overshoot alphaMax slightly, which is not an error),
+    // or a non-finite alpha or U
+    const scalar roundOff = 1e-9;
+    label bad = -1;
+    word field;
+    forAll(alpha, celli)
+    {
+        const scalar a = alpha[celli];
+        if (!std::isfinite(a) || a < -roundOff || a >= 1)
+        {
+            bad = celli;
+            field = alpha.name();
+            break;
+        }
+    }
+    // alpha first: a bad alpha is the cause, a non-finite U its consequence
+    forAll(U, celli)
+    {
+        const vector& u = U[celli];
+        if (bad < 0 && !(std::isfinite(u.x()) && std::isfinite(u.y()) && std::isfinite(u.z())))
+        {
+            bad = celli;
+            field = U.name();
+            break;
+        }
+    }
+    if (!returnReduce(bad >= 0, orOp<bool>()))
+    {
+        return;
+    }
+
+    // The elastic wave of the last evaluated state and the time it takes
+    // to cross the smallest cell spacing (1/deltaCoeffs of the faces)
+    const scalar rhoP = model_->material().rhoP;
+    const scalar stiffest = returnReduce(max(pPrime_.primitiveField()), maxOp<scalar>());
+    const scalar waveSpeed = std::sqrt(max(stiffest, scalar(0))/rhoP);
+    const surfaceScalarField& deltaCoeffs = this->mesh_.deltaCoeffs();
+    const scalar spacing =
+        1/returnReduce(max(deltaCoeffs.primitiveField()), maxOp<scalar>());
+    const scalar crossing = waveSpeed > 0 ? spacing/waveSpeed : VGREAT;
+    const scalar deltaT = this->mesh_.time().deltaTValue();
+
+    if (bad >= 0)
+    {
+        FatalErrorInFunction
+            << typeName << ": at t = " << this->mesh_.time().timeName()
+            << ", " << field << " in cell " << bad << " (at "
+            << this->mesh_.C()[bad] << ") is " << (field == alpha.name()
+               ? Foam::name(alpha[bad]) : Foam::name(mag(U[bad])))
+            << (field == alpha.name()
+               ? ": outside the admissible range 0 <= alpha < 1"
+               : ": not finite")
+            << nl << "    Likely cause: the time step " << deltaT
+            << " s is " << deltaT/crossing << " times the "
+            << crossing << " s the contact network's elastic wave"
+            << " (c = (pPrime/rhoP)^1/2 = " << waveSpeed << " m/s)"
+            << " takes to cross a cell of " << spacing << " m." << nl
+            << "    Use deltaT <= " << crossing << " s, or a softer numerical"
+            << " stiffness (compliant-spheres plan: [model] stiffness ="
+            << " \"plan\", [numerics] elastic_courant)."
+            << " Nothing of this step was written." << nl
+            << exit(FatalError);
+    }
+    // Another rank found it and says so: stop here too
+    FatalErrorInFunction
+        << typeName << ": the flow solution left the model's domain on"
+        << " another processor (see its message)" << exit(FatalError);
+}
+
+
 void Foam::RASModels::compliantSpheresModel::correctNut()
 {
     const volTensorField gradU(fvc::grad(this->U_));
@@ -465,6 +542,7 @@ void Foam::RASModels::compliantSpheresModel::correct()
         return;
     }
 
+    checkAdmissible();
     correctNut();
 }
 

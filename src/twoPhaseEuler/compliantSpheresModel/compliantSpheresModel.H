@@ -155,6 +155,13 @@ class compliantSpheresModel
         //  boundary face; set nut and the state fields
         void correctNut();
 
+        //- Stop the run, before anything is written, where the flow
+        //  solution has left the model's domain: alpha outside
+        //  [0, 1) (MODEL.md) or a non-finite alpha or U. The message names
+        //  the cell, the field and, from the elastic wave speed
+        //  c = (pPrime/rhoP)^1/2 of the last step, the likely cause
+        void checkAdmissible() const;
+
         //- No copy construct
         compliantSpheresModel(const compliantSpheresModel&) = delete;
 

@@ -17,7 +17,7 @@ import shutil
 import subprocess
 from pathlib import Path
 
-ROOT = Path(__file__).resolve().parents[1]
+ROOT = Path(__file__).resolve().parents[2]
 DECLARED = ROOT / "etc" / "system-packages"
 WORD = re.compile(r"^[A-Za-z][A-Za-z0-9_.+-]*$")
 SYSTEM_PATH = re.compile(r"^/(usr|etc|lib|opt|bin|sbin)/[^\s'\"$]*$")
@@ -52,9 +52,9 @@ def declared_packages() -> list[str]:
 
 
 def python_files() -> list[Path]:
-    """The project's Python sources (package, tests, benchmarks, tutorials)."""
+    """The project's Python sources (package, tests, benchmarks, tutorials, tools, examples)."""
     found = []
-    for folder in ("python", "tests", "benchmarks", "tutorials"):
+    for folder in ("python", "tests", "benchmarks", "tutorials", "tools", "examples"):
         found += [p for p in (ROOT / folder).rglob("*.py") if ".venv" not in p.parts]
     return sorted(found)
 

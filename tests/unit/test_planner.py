@@ -197,6 +197,7 @@ def test_plan_command_table_json_and_case(tmp_path: Path, project_root: Path) ->
     assert (case / "0" / "alpha.particles").is_file() and (case / "system" / "blockMeshDict").is_file()
 
 
+@pytest.mark.openfoam
 def test_planned_case_runs(tmp_path: Path, project_root: Path, foam_env: dict) -> None:
     """The fluidisedBed case `plan --case` writes runs in Debian's solver with the planned effects."""
     case = tmp_path / "bed"

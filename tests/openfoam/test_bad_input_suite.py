@@ -2,10 +2,10 @@
 
 - compliantSpheresCoeffs: every keyword missing (where it is required) and out of range, on both
   sides where both exist, in Debian's twoPhaseEulerFoam: a FOAM FATAL IO ERROR naming the keyword,
-  its value and its admissible range, and no time step written. (tests/test_openfoam_library.py
+  its value and its admissible range, and no time step written. (tests/openfoam/test_openfoam_library.py
   has the first 16; these are the rest. A missing optional keyword takes its documented default:
   shown by the runs that leave it out.)
-- The Python reference: the arguments tests/test_model_bad_input.py does not reach.
+- The Python reference: the arguments tests/unit/test_model_bad_input.py does not reach.
 - Scene files: malformed values the other scene tests do not try.
 - An interrupted run (SIGINT and SIGTERM to `compliant-spheres run`): the time folders already
   written stay intact, and `run --resume` carries on from the latest one to the end.
@@ -100,7 +100,7 @@ def test_bad_coefficient(name: str, meshed_couette: Path, tmp_path: Path, foam_e
 
 
 # --------------------------------------------------------------------------------------
-# The Python reference: the arguments tests/test_model_bad_input.py does not reach
+# The Python reference: the arguments tests/unit/test_model_bad_input.py does not reach
 # --------------------------------------------------------------------------------------
 
 MATERIAL = {"sigma": 1e-3, "rho_p": 2500.0, "e": 0.7, "mu": 0.5, "kn": 1e4}

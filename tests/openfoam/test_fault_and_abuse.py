@@ -126,7 +126,7 @@ def test_guard_sees_results_in_processor_folders(tmp_path: Path, project_root: P
 
 
 # (not "file": a string in a list that names an installed program counts as a use of it,
-# tests/test_system_packages.py)
+# tests/unit/test_system_packages.py)
 @pytest.mark.parametrize("kind", ["plain-file", "unwritable"])
 def test_a_case_path_that_cannot_be_a_folder_is_a_named_error(
     tmp_path: Path, kind: str, project_root: Path

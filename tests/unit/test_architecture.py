@@ -13,8 +13,8 @@ import pytest
 from compliant_spheres.cli import main
 from compliant_spheres.scenes import SCENE_KINDS, register
 
-PACKAGE = Path(__file__).resolve().parent.parent / "python" / "compliant_spheres"
-EXAMPLES = Path(__file__).resolve().parent.parent / "examples"
+PACKAGE = Path(__file__).resolve().parents[2] / "python" / "compliant_spheres"
+EXAMPLES = Path(__file__).resolve().parents[2] / "examples"
 
 
 def module_name(path: Path) -> str:
@@ -176,6 +176,7 @@ end_time = 5e-5
 """
 
 
+@pytest.mark.openfoam
 @pytest.mark.parametrize(("phi", "youngs_modulus"), [(0.5, 1e7), (0.6, 1e5)])
 def test_a_new_kind_runs_through_generate_run_and_check(
     resting_box, tmp_path: Path, foam_env: dict, phi: float, youngs_modulus: float, capsys

@@ -2,7 +2,7 @@
 tests/hard_cases/, each run to its end time with the default controls (Δt = 1e-4 s, the
 generated schemes and solvers). For each: finite fields, T ≥ 0, 0 ≤ α ≤ alphaMax, and the log's
 counts of jammed, rcp-limited, rigid-limited and ν-capped cells asserted. Hard case (2), the
-settling column, is the settledBed tutorial's (tests/test_tutorial_settled_bed.py).
+settling column, is the settledBed tutorial's (tests/tutorials/test_tutorial_settled_bed.py).
 """
 
 from __future__ import annotations
@@ -15,7 +15,7 @@ import pytest
 from compliant_spheres.harness.hard_cases import HardCaseOutcome, reference_counts, run_hard_case
 from compliant_spheres.scenes import load_scene
 
-HARD_CASES = Path(__file__).resolve().parent / "hard_cases"  # the scenes of issue 5
+HARD_CASES = Path(__file__).resolve().parents[1] / "hard_cases"  # the scenes of issue 5
 
 HOMOGENEOUS = {
     # scene: the counts every time step must show (cells = 20)

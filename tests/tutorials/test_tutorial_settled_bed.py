@@ -24,9 +24,9 @@ from compliant_spheres.harness.pipeline import prepare_case
 from compliant_spheres.scenes import load_scene
 from compliant_spheres.scenes.kinds.settling_column.case import hydrostatic_profile
 
-HARD_CASES = Path(__file__).resolve().parent / "hard_cases"  # the scenes of issue 5
+HARD_CASES = Path(__file__).resolve().parents[1] / "hard_cases"  # the scenes of issue 5
 
-TUTORIAL = Path(__file__).resolve().parent.parent / "tutorials" / "settledBed"
+TUTORIAL = Path(__file__).resolve().parents[2] / "tutorials" / "settledBed"
 SHORTENED = HARD_CASES / "settling_column.toml"
 
 
