@@ -3,7 +3,10 @@ Young's modulus costs in accuracy at equal pressure and shear rate, and the soft
 
 from __future__ import annotations
 
+import json
 import math
+import subprocess
+import sys
 from pathlib import Path
 
 import numpy as np
@@ -15,6 +18,7 @@ from compliant_spheres.scenes import load_scene
 
 GLASS = Material(sigma=1e-3, rho_p=2500.0, e=0.7, mu=0.5, youngs_modulus=6.3e10)
 TOLERANCE = dict.fromkeys(("p", "s", "T"), 0.01)
+COMMAND = [sys.executable, "-m", "compliant_spheres"]
 
 
 @pytest.fixture(scope="module")
@@ -113,3 +117,24 @@ def test_bad_stiffness_requests_are_named(tmp_path: Path, edit: tuple[str, str],
     path.write_text(SCENE.replace(*edit))
     with pytest.raises(ValueError, match=message):
         load_scene(path)
+
+
+def test_rigid_spheres_keep_their_material_and_time_step(tmp_path: Path) -> None:
+    """Without compliance there is no stiffness to choose and no elastic wave to follow."""
+    path = tmp_path / "rigid.toml"
+    text = SCENE.replace("tolerance = 0.01", "tolerance = 0.01\npressure = [1.0, 1000.0]")
+    text = text.replace('stiffness = "plan"', 'stiffness = "plan"\neffects = "pairDistribution+friction"')
+    path.write_text(text + "[numerics]\ndelta_t = 1e-4\nelastic_courant = 1.0\n")
+    scene = load_scene(path)
+    assert scene.material.youngs_modulus == 6.3e10 and scene.numerics.delta_t == 1e-4
+
+
+def test_plan_command_reports_the_stiffness_the_scene_runs_at(tmp_path: Path) -> None:
+    """`plan` plans the stiffness for the scene's own effects from the grains' E: the E loading uses."""
+    path = tmp_path / "glass.toml"
+    path.write_text(SCENE.replace("tolerance = 0.01", "tolerance = 0.01\npressure = [1.0, 1000.0]"))
+    done = subprocess.run([*COMMAND, "plan", str(path), "--json"], capture_output=True, text=True)
+    assert done.returncode == 0, done.stderr
+    reported = json.loads(done.stdout)["stiffness"]
+    assert reported["material_youngs_modulus"] == 6.3e10
+    assert reported["youngs_modulus"] == pytest.approx(load_scene(path).material.youngs_modulus, rel=1e-12)

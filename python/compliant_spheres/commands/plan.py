@@ -37,7 +37,7 @@ def register(commands: argparse._SubParsersAction) -> None:
 
 def handle(args: argparse.Namespace) -> int:
     """Handle `plan`."""
-    from ..model import Closures, Limiters
+    from ..model import Closures, Effects, Limiters
     from ..model.planner import format_plan, plan_effects
     from ..scenes import load_scene
 
@@ -46,12 +46,14 @@ def handle(args: argparse.Namespace) -> int:
         raise ValueError(f"{args.scene}: no [plan] table (phi, shear_rate, tolerance) to plan from")
     options = scene.model
     plan = plan_effects(
-        scene.material,
+        grains(scene),  # the effects are planned at the grains' own stiffness, as loading does
         scene.plan,
         Closures(options.radial, options.restitution),
         Limiters(rcp_gap=options.rcp_gap, phic_gap=options.phic_gap),
     )
-    stiffness = plan_stiffness(scene, plan.effects)
+    # the effects the scene runs: its own set, or the planner's when it asks for it
+    runs = Effects.parse(options.effects) if scene.model.effects != "plan" else plan.effects
+    stiffness = plan_stiffness(scene, runs)
     if args.json:
         print(json.dumps({**plan_to_json(plan), **stiffness_to_json(stiffness)}, indent=2))
     else:
@@ -68,6 +70,13 @@ def handle(args: argparse.Namespace) -> int:
     return 0
 
 
+def grains(scene):
+    """The scene's material at the grains' own E (loading softens it for stiffness = "plan")."""
+    if scene.model.material_youngs_modulus is None:
+        return scene.material
+    return replace(scene.material, kn=None, youngs_modulus=scene.model.material_youngs_modulus)
+
+
 def plan_stiffness(scene, effects):
     """The stiffness choice when [plan] gives a pressure range and the effects need a stiffness."""
     from ..model import Closures, Limiters
@@ -76,11 +85,8 @@ def plan_stiffness(scene, effects):
     if scene.plan.pressure is None or not effects.compliance or not scene.material.has_stiffness:
         return None
     options = scene.model
-    material = scene.material
-    if options.material_youngs_modulus is not None:  # stiffness = "plan" resolved at load: from the grains' E
-        material = replace(material, kn=None, youngs_modulus=options.material_youngs_modulus)
     planner = StiffnessPlanner(
-        material,
+        grains(scene),
         effects,
         Closures(options.radial, options.restitution),
         Limiters(rcp_gap=options.rcp_gap, phic_gap=options.phic_gap),

@@ -98,7 +98,8 @@ def _relative(candidate: np.ndarray, reference: np.ndarray) -> float:
         return math.inf
     with np.errstate(divide="ignore", invalid="ignore"):
         errors = np.where(candidate == reference, 0.0, np.abs(candidate - reference) / np.abs(reference))
-    return float(np.nanmax(errors)) if errors.size else 0.0
+    compared = errors[~np.isnan(errors)]  # states neither stiffness reaches are not compared
+    return float(compared.max()) if compared.size else 0.0
 
 
 class StiffnessPlanner:

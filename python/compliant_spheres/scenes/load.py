@@ -75,6 +75,8 @@ def _resolve_planned_stiffness(scene: Scene) -> Scene:
         )
     if not scene.material.has_stiffness:
         raise ValueError('youngs_modulus = None is out of range for stiffness = "plan"; admissible: > 0')
+    if not Effects.parse(scene.model.effects).compliance:  # rigid spheres: no stiffness to choose
+        return replace(scene, model=replace(scene.model, stiffness="planned"))
     closures = Closures(scene.model.radial, scene.model.restitution)
     limiters = Limiters(rcp_gap=scene.model.rcp_gap, phic_gap=scene.model.phic_gap)
     planner = StiffnessPlanner(
@@ -105,6 +107,8 @@ def _resolve_elastic_time_step(scene: Scene, kind: SceneKind) -> Scene:
         raise ValueError(
             "youngs_modulus = None is out of range for numerics.elastic_courant; admissible: > 0"
         )
+    if not Effects.parse(scene.model.effects).compliance:  # rigid spheres: no elastic wave to follow
+        return replace(scene, numerics=replace(scene.numerics, elastic_courant=None))
     crossing = kind.cell_size(scene) / elastic_wave_speed(scene.material.young, scene.material.rho_p)
     largest = min(scene.numerics.delta_t, courant * crossing)
     # a whole number of steps per written interval, so that written times and the end time are hit
