@@ -3,6 +3,7 @@ planner's numerical stiffness and the elastic time step, with the real Debian so
 
 from __future__ import annotations
 
+from dataclasses import replace
 from pathlib import Path
 
 import numpy as np
@@ -19,10 +20,13 @@ from compliant_spheres.scenes import load_scene
 HARD_CASES = Path(__file__).resolve().parents[1] / "hard_cases"
 
 
-def test_glass_column_settles_at_the_planned_stiffness(tmp_path: Path, foam_env: dict) -> None:
+@pytest.mark.parametrize("ranks", [1, 2])
+def test_glass_column_settles_at_the_planned_stiffness(tmp_path: Path, foam_env: dict, ranks: int) -> None:
     """At rest (particle speeds < 1 cm/s), mass kept to 2e-6, 0 ≤ α ≤ alphaMax, finite, and the bed
-    is the static elastic bed of the stiffness used; the time step is 100 times the glass's."""
+    is the static elastic bed of the stiffness used; the time step is 100 times the glass's; on one
+    MPI rank and on two (slabs across the column)."""
     scene = load_scene(HARD_CASES / "glass_settling_column.toml")
+    scene = replace(scene, parallel=replace(scene.parallel, ranks=ranks))
     assert scene.model.material_youngs_modulus == 6.3e10 and scene.material.youngs_modulus < 1e-3 * 6.3e10
     cell = scene.flow.height / scene.mesh.cells_across
     glass_step = cell / elastic_wave_speed(6.3e10, scene.material.rho_p)
