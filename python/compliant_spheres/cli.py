@@ -8,6 +8,7 @@ from __future__ import annotations
 
 import argparse
 import importlib
+import signal
 import sys
 from collections.abc import Sequence
 
@@ -42,6 +43,9 @@ def build_parser() -> argparse.ArgumentParser:
 def main(argv: Sequence[str] | None = None) -> int:
     """Run the command; bad input ends with its message and exit status 2."""
     args = build_parser().parse_args(argv)
+    # SIGINT interrupts (runs keep what they wrote, and resume) even when the caller left it ignored,
+    # as a shell does for a command started in the background of a script
+    signal.signal(signal.SIGINT, signal.default_int_handler)
     try:
         return args.handler(args)
     except (RowError, ValueError, FileNotFoundError, RuntimeError) as error:
