@@ -186,6 +186,14 @@ public:
         //- phic: the user's, phic(mu) with friction, else phic(0)
         double criticalVolumeFraction() const { return phic_; }
 
+        //- g0 at phi, held at phic - phicGap above it (where g0 diverges
+        //  and the contact network takes over): the radial distribution
+        //  wall conditions of kinetic theory read (Johnson & Jackson 1987)
+        double contactValue(double phi) const
+        {
+            return closures_.radial->g0(phi < rigidLimit_ ? phi : rigidLimit_, phic_);
+        }
+
         //- eps (e with friction off)
         double effectiveRestitution() const { return epsilon_; }
 

@@ -305,6 +305,23 @@ void Foam::RASModels::compliantSpheresModel::correctNut()
         regime_.correctBoundaryConditions();
         dissipationRate_.correctBoundaryConditions();
 
+        // The radial distribution the Johnson & Jackson wall conditions
+        // read, in the cells and at every boundary face (coupled ones
+        // included: a value at the face's own alpha)
+        forAll(alpha, celli)
+        {
+            gs0_[celli] = model_->contactValue(max(alpha[celli], scalar(0)));
+        }
+        forAll(alpha.boundaryField(), patchi)
+        {
+            const fvPatchScalarField& alphaFaces = alpha.boundaryField()[patchi];
+            scalarField& faces = gs0_.boundaryFieldRef()[patchi];
+            forAll(alphaFaces, facei)
+            {
+                faces[facei] = model_->contactValue(max(alphaFaces[facei], scalar(0)));
+            }
+        }
+
         // Other patches: the state at the face, from the boundary values of
         // alpha and of grad(U) (whose normal part is the patch's snGrad), so
         // that a wall's stress uses the wall's shear rate
@@ -423,6 +440,18 @@ Foam::RASModels::compliantSpheresModel::compliantSpheresModel
         stateField("dissipationRate", U, IOobject::NO_WRITE),
         U.mesh(),
         dimensionedScalar(sqr(dimVelocity)/dimTime, Zero)
+    ),
+    gs0_
+    (
+        stateField("gs0", U, IOobject::NO_WRITE),
+        U.mesh(),
+        dimensionedScalar(dimless, Zero)
+    ),
+    nuFric_
+    (
+        stateField("nuFric", U, IOobject::NO_WRITE),
+        U.mesh(),
+        dimensionedScalar(sqr(dimLength)/dimTime, Zero)
     )
 {
     if (type == typeName)

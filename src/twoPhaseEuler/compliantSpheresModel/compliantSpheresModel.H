@@ -137,6 +137,15 @@ class compliantSpheresModel
             //  Gamma/(rhoP phi) [m^2/s^3] (for epsilon(); not written)
             volScalarField dissipationRate_;
 
+            //- The fields Debian's JohnsonJacksonParticleSlip and
+            //  JohnsonJacksonParticleTheta wall conditions look up, so that
+            //  they run with this model: the radial distribution at
+            //  contact (held below phic, Model::contactValue) and the
+            //  frictional viscosity, which this model does not split off
+            //  (0: the conditions then use the whole nut). Not written.
+            volScalarField gs0_;
+            volScalarField nuFric_;
+
 
     // Private Member Functions
 
