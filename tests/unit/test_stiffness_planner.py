@@ -115,8 +115,9 @@ def test_bad_stiffness_requests_are_named(tmp_path: Path, edit: tuple[str, str],
     """No [plan] pressure, an unknown choice, a pressure range reaching 0: ValueErrors naming them."""
     path = tmp_path / "bad.toml"
     path.write_text(SCENE.replace(*edit))
-    with pytest.raises(ValueError, match=message):
+    with pytest.raises(ValueError, match=message) as raised:
         load_scene(path)
+    assert "model.model" not in str(raised.value)  # the section is named once
 
 
 def test_rigid_spheres_keep_their_material_and_time_step(tmp_path: Path) -> None:

@@ -41,6 +41,8 @@ def scene_from_dict(raw: dict[str, Any], default_name: str = "scene") -> Scene:
         scene.reference()  # every model rule of MODEL.md, before any case is written
     except ValueError as error:
         key = str(error).split(" ", 1)[0]
+        if key.split(".", 1)[0] in ("model", "material", "plan"):  # named with its section already
+            raise
         where = "material" if key in (*MATERIAL_KEYS, "epsilon") else "model"
         raise ValueError(f"{where}.{error}") from None
     scene = _resolve_elastic_time_step(scene, kind)
