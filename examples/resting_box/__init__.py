@@ -15,6 +15,7 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 from pathlib import Path
+from typing import TYPE_CHECKING
 
 import numpy as np
 
@@ -22,6 +23,10 @@ from compliant_spheres.openfoam.foam_files import dimensions, uniform, write_dic
 from compliant_spheres.scenes import SceneKind
 from compliant_spheres.scenes.case_files import write_common
 from compliant_spheres.scenes.kinds import periodic_column as column
+
+if TYPE_CHECKING:
+    from compliant_spheres.openfoam.read import CaseFields
+    from compliant_spheres.scenes import Scene
 
 PATCHES = column.ColumnPatches()
 
@@ -46,7 +51,7 @@ class RestingBox:
         return 1.0
 
 
-def write_case(scene, case: Path) -> None:
+def write_case(scene: Scene, case: Path) -> None:
     """blockMeshDict, uniform fields at rest, and the files every kind shares."""
     mesh = column.block_mesh_dict(scene.flow.gap, scene.mesh.cells_across, scene.mesh.cells_along, PATCHES)
     write_dictionary(case / "system" / "blockMeshDict", mesh)
@@ -88,7 +93,7 @@ class RestReport:
         return "\n".join(["resting box: max deviation from rest", *rows, "PASS" if self.passed else "FAIL"])
 
 
-def check_rest(case: Path, scene, fields, tolerance: float = 1e-9) -> RestReport:
+def check_rest(case: Path, scene: Scene, fields: CaseFields, tolerance: float = 1e-9) -> RestReport:
     """U, α, T and p of every cell against the resting state (p relative to p_el, or absolute)."""
     exact = scene.reference().evaluate(scene.flow.phi, 0.0, 0.0)
     p_scale = max(float(exact.p), scene.material.rho_p * 1e-12)
