@@ -24,16 +24,15 @@ from cross_helpers import (
 from test_cross_cpp_python import COLUMNS, effect_spellings
 
 from compliant_spheres.model import (
-    RADIAL_MODELS,
-    RESTITUTION_MODELS,
     Closures,
     CompliantSpheres,
     Effects,
     Material,
     dimensionless_model,
 )
+from compliant_spheres.stress_matrix import CLOSURES
 
-CLOSURE_PAIRS = list(itertools.product(RADIAL_MODELS, RESTITUTION_MODELS))
+CLOSURE_PAIRS = list(CLOSURES)  # every pair of the closure tables, as the stress matrix takes them
 
 # The balance's residual relative to its largest term: the T solve stops at 1e-14 on T^½.
 BALANCE_TOLERANCE = 1e-12

@@ -46,7 +46,7 @@ def handle(args: argparse.Namespace) -> int:
         raise ValueError(f"{args.scene}: no [plan] table (phi, shear_rate, tolerance) to plan from")
     options = scene.model
     plan = plan_effects(
-        grains(scene),  # the effects are planned at the grains' own stiffness, as loading does
+        scene.grains,  # the effects are planned at the grains' own stiffness, as loading does
         scene.plan,
         Closures(options.radial, options.restitution),
         Limiters(rcp_gap=options.rcp_gap, phic_gap=options.phic_gap),
@@ -70,31 +70,13 @@ def handle(args: argparse.Namespace) -> int:
     return 0
 
 
-def grains(scene):
-    """The scene's material at the grains' own E (loading softens it for stiffness = "plan")."""
-    if scene.model.material_youngs_modulus is None:
-        return scene.material
-    return replace(scene.material, kn=None, youngs_modulus=scene.model.material_youngs_modulus)
-
-
 def plan_stiffness(scene, effects):
     """The stiffness choice when [plan] gives a pressure range and the effects need a stiffness."""
-    from ..model import Closures, Limiters
-    from ..model.stiffness import StiffnessPlanner
+    from ..scenes.load import choose_stiffness
 
     if scene.plan.pressure is None or not effects.compliance or not scene.material.has_stiffness:
         return None
-    options = scene.model
-    planner = StiffnessPlanner(
-        grains(scene),
-        effects,
-        Closures(options.radial, options.restitution),
-        Limiters(rcp_gap=options.rcp_gap, phic_gap=options.phic_gap),
-        scene.plan.pressure,
-        scene.plan.shear_rate,
-        scene.plan.points,
-    )
-    return planner.choose(scene.plan.tolerance)
+    return choose_stiffness(scene, effects)
 
 
 def stiffness_to_json(choice) -> dict:

@@ -20,7 +20,6 @@ import numpy as np
 from ..openfoam.read import CaseFields, read_fields
 from ..scenes import KindReport, Scene, scene_kind
 from ..scenes.case_files import phase_properties
-from .check import check_case
 from .pipeline import run_scene
 
 COUNTS_LINE = re.compile(
@@ -84,9 +83,10 @@ def run_hard_case(scene: Scene, case: Path, progress: bool = False) -> HardCaseO
     outcome = run_scene(scene, case, progress=progress, overwrite=True)  # replaces only a case we marked
     log = (Path(case) / "log.twoPhaseEulerFoam").read_text()
     fields = read_fields(case)
-    check = outcome.check
-    if check is None and scene_kind(scene.kind).check is not None and "\nEnd\n" in log:
-        check = check_case(case, latest=True)
+    kind = scene_kind(scene.kind)
+    check = outcome.check  # run_scene checked it already where the kind's check is exact
+    if check is None and kind.check is not None and "\nEnd\n" in log:
+        check = kind.check(Path(case), scene, fields, kind.default_tolerance)
     result = HardCaseOutcome(scene, Path(case), fields, log_counts(log), check)
     result.end_time_reached = abs(float(fields.time) - scene.numerics.end_time) <= 1e-9 and "\nEnd\n" in log
     result.problems = field_problems(fields, alpha_max(scene))

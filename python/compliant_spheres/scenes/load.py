@@ -10,7 +10,7 @@ from typing import Any
 
 from ..model import Closures, Effects, Limiters
 from ..model.planner import plan_effects, plan_from_table
-from ..model.stiffness import StiffnessPlanner, elastic_wave_speed
+from ..model.stiffness import StiffnessChoice, StiffnessPlanner, elastic_wave_speed
 from ..openfoam.folders import check_name
 from .kind import SceneKind
 from .registry import scene_kind
@@ -64,6 +64,22 @@ def _resolve_planned_effects(scene: Scene) -> Scene:
     return replace(scene, model=replace(scene.model, effects=chosen.spelling()))
 
 
+def choose_stiffness(scene: Scene, effects: Effects) -> StiffnessChoice:
+    """The stiffness planner's choice for the scene's grains (their own E) and these effects over its
+    [plan] pressures and shear rates (model/stiffness.py); [plan] must give a pressure range."""
+    options = scene.model
+    planner = StiffnessPlanner(
+        scene.grains,
+        effects,
+        Closures(options.radial, options.restitution),
+        Limiters(rcp_gap=options.rcp_gap, phic_gap=options.phic_gap),
+        scene.plan.pressure,
+        scene.plan.shear_rate,
+        scene.plan.points,
+    )
+    return planner.choose(scene.plan.tolerance)
+
+
 def _resolve_planned_stiffness(scene: Scene) -> Scene:
     """`[model] stiffness = "plan"`: the softest Young's modulus within the [plan] tolerance at the
     [plan] pressures and shear rates (model/stiffness.py); the material's own E is kept in
@@ -79,18 +95,7 @@ def _resolve_planned_stiffness(scene: Scene) -> Scene:
         raise ValueError('youngs_modulus = None is out of range for stiffness = "plan"; admissible: > 0')
     if not Effects.parse(scene.model.effects).compliance:  # rigid spheres: no stiffness to choose
         return replace(scene, model=replace(scene.model, stiffness="planned"))
-    closures = Closures(scene.model.radial, scene.model.restitution)
-    limiters = Limiters(rcp_gap=scene.model.rcp_gap, phic_gap=scene.model.phic_gap)
-    planner = StiffnessPlanner(
-        scene.material,
-        Effects.parse(scene.model.effects),
-        closures,
-        limiters,
-        scene.plan.pressure,
-        scene.plan.shear_rate,
-        scene.plan.points,
-    )
-    chosen = planner.choose(scene.plan.tolerance)
+    chosen = choose_stiffness(scene, Effects.parse(scene.model.effects))
     material = replace(scene.material, kn=None, youngs_modulus=chosen.youngs_modulus)
     model = replace(scene.model, stiffness="planned", material_youngs_modulus=scene.material.young)
     return replace(scene, material=material, model=model)

@@ -7,7 +7,7 @@ case is written. The [flow] section is the scene kind's (scenes/kinds/); load.py
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass, field, fields
+from dataclasses import dataclass, field, fields, replace
 from typing import Any
 
 from ..model import (
@@ -123,6 +123,13 @@ class Scene:
         closures = Closures(self.model.radial, self.model.restitution)
         controls = SolveControls(self.model.tolerance, self.model.max_iterations)
         return CompliantSpheres(self.material, self.model.effects, closures, limiters, controls)
+
+    @property
+    def grains(self) -> Material:
+        """The material at the grains' own stiffness (stiffness = "plan" runs at a softer one)."""
+        if self.model.material_youngs_modulus is None:
+            return self.material
+        return replace(self.material, kn=None, youngs_modulus=self.model.material_youngs_modulus)
 
     @property
     def kappa_star(self) -> float | None:

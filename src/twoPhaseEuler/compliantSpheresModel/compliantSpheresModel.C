@@ -182,7 +182,9 @@ void Foam::RASModels::compliantSpheresModel::checkAdmissible() const
         return;
     }
 
-    // The elastic wave of the last evaluated state and the time it takes
+    // The elastic wave of the last evaluated state, c = (pPrime/rhoP)^1/2
+    // (pPrime = dp/dphi, MODEL.md "Derived quantities"; (pi/8) E when jammed),
+    // and the time it takes
     // to cross the smallest cell spacing (1/deltaCoeffs of the faces)
     const scalar rhoP = model_->material().rhoP;
     const scalar stiffest = returnReduce(max(pPrime_.primitiveField()), maxOp<scalar>());
