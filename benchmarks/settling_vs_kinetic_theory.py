@@ -2,15 +2,18 @@
 """The glass settling column with compliantSpheres and with Debian's kineticTheory + JohnsonJacksonSchaeffer,
 side by side in one run: wall time to rest, and the final bed against the static elastic bed.
 
-Both cases are the hard case `glass_settling_column` (30 mm closed column, 1 mm cells, glass beads
-at φ0 = 0.3) written by the settlingColumn kind. compliantSpheres runs at the planned stiffness and
-its elastic time step (the scene's `stiffness = "plan"`, `elastic_courant = 1`); Debian's model at
-the scene's flow time step (1e-4 s), with the kinetic theory of Debian's fluidisedBed example
-(equilibrium, Gidaspow viscosity and conductivity, Lun pressure, SinclairJackson g0, alphaMax
-0.62, alphaMinFriction 0.5) and the frictional model the issue names, JohnsonJacksonSchaeffer
-(Fr 0.05, η 2, p 5, φ 28.5°, alphaDeltaMin 0.05: the example's JohnsonJackson constants; the
-internal friction angle of μ = 0.5 would be 26.6°). Both write every 0.01 s; "at rest" is the
-first written time from which no cell of the bed (α > φc/2) moves faster than 1 cm/s.
+All cases are the hard case `glass_settling_column` (30 mm closed column, 1 mm cells, glass beads
+at φ0 = 0.3) written by the settlingColumn kind. compliantSpheres runs three times: at glass's own
+stiffness and the flow's time step (1e-4 s) with the model re-evaluated in each of the scene's 6
+outer correctors and in each of 3 (the stock count), and at the planned stiffness and its elastic
+time step (`stiffness = "plan"`, `elastic_courant = 1`, the stock PIMPLE). Debian's model runs at
+1e-4 s with the stock PIMPLE (3 outer correctors, its kinetic theory corrected after the last),
+with the kinetic theory of Debian's fluidisedBed example (equilibrium, Gidaspow viscosity and
+conductivity, Lun pressure, SinclairJackson g0, alphaMax 0.62, alphaMinFriction 0.5) and the
+frictional model the issue names, JohnsonJacksonSchaeffer (Fr 0.05, η 2, p 5, φ 28.5°,
+alphaDeltaMin 0.05: the example's JohnsonJackson constants; the internal friction angle of μ = 0.5
+would be 26.6°). All write every 0.01 s; "at rest" is the first written time from which no cell
+of the bed (α > φc/2) moves faster than 1 cm/s. The runs follow one another on one core.
 
     nice -n 10 .venv/bin/python benchmarks/settling_vs_kinetic_theory.py [--end-time 0.3]
 
@@ -21,6 +24,7 @@ from __future__ import annotations
 
 import argparse
 import csv
+import tempfile
 import time
 from dataclasses import replace
 from pathlib import Path
@@ -119,6 +123,17 @@ def run_variant(name: str, scene, out: Path, kinetic: bool) -> dict:
     }
 
 
+def planned(end_time: float):
+    """The hard case at the planner's stiffness and its elastic time step, with the stock PIMPLE."""
+    text = SCENE.read_text().replace('effects = "all"\n', 'effects = "all"\nstiffness = "plan"\n')
+    text = text.replace("outer_correctors = 6\n", "elastic_courant = 1.0\n")
+    with tempfile.TemporaryDirectory() as folder:
+        path = Path(folder) / "planned.toml"
+        path.write_text(text)
+        scene = load_scene(path)
+    return replace(scene, numerics=replace(scene.numerics, end_time=end_time, write_interval=0.01))
+
+
 def main(argv: list[str] | None = None) -> int:
     """Run both variants and print the table."""
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
@@ -130,10 +145,13 @@ def main(argv: list[str] | None = None) -> int:
     ours = load_scene(SCENE)
     every = replace(ours.numerics, end_time=args.end_time, write_interval=0.01)
     ours = replace(ours, numerics=every)
-    stock = replace(ours, numerics=replace(every, delta_t=1e-4, elastic_courant=None))
+    stock = replace(ours, numerics=replace(every, outer_correctors=None))
     args.out.mkdir(parents=True, exist_ok=True)
+    three = replace(ours, numerics=replace(every, outer_correctors=3))
     rows = [
-        run_variant("compliantSpheres", ours, args.out, kinetic=False),
+        run_variant("compliantSpheres_glass_E", ours, args.out, kinetic=False),
+        run_variant("compliantSpheres_glass_E_3_outer", three, args.out, kinetic=False),
+        run_variant("compliantSpheres_planned_E", planned(args.end_time), args.out, kinetic=False),
         run_variant("kineticTheory_JJSchaeffer", stock, args.out, kinetic=True),
     ]
     static = rows[0]["static_top_mm"]
@@ -149,8 +167,9 @@ def main(argv: list[str] | None = None) -> int:
             f"{r['bed_top_mm']:.2f} | {r['max_phi_error']:.2e} | {r['phi_bottom']:.4f} | "
             f"{r['volume_error']:.1e} |"
         )
-    ratio = rows[0]["wall_s"] / rows[1]["wall_s"]
-    print(f"wall-time ratio compliantSpheres / kineticTheory: {ratio:.2f} (target <= 1.0)")
+    for row in rows[:-1]:
+        ratio = row["wall_s"] / rows[-1]["wall_s"]
+        print(f"wall-time ratio {row['model']} / kineticTheory: {ratio:.2f} (target <= 1.0)")
     with open(args.out.parent / "settling_vs_kt.csv", "w", newline="") as handle:
         writer = csv.DictWriter(handle, fieldnames=list(rows[0]))
         writer.writeheader()

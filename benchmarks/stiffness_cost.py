@@ -10,7 +10,12 @@ For each E, side by side in one run:
   and its final φ(y) compared with the static elastic bed of glass (max |φ − φ_glass| in the bed)
   and of the E used, with the mass change.
 
+With `--outer-correctors N` the other route: every E at the flow's time step (1e-4 s) with the
+particle model re-evaluated in each of N outer correctors ([numerics] outer_correctors), all run
+to rest.
+
     nice -n 10 .venv/bin/python benchmarks/stiffness_cost.py [--steps 300] [--settle-up-to 1e7]
+    nice -n 10 .venv/bin/python benchmarks/stiffness_cost.py --outer-correctors 6
 
 Prints a markdown table (docs/performance.md "Stiffness") and writes results/benchmarks/stiffness_cost.csv.
 """
@@ -43,8 +48,9 @@ MODULI = (5e4, 1e6, 4.78e6, 1e7, 1e8, 1e9, 1e10, GLASS)
 SETTLE = 0.5  # s: the 50 mm column is at rest well before
 
 
-def scene_at(youngs_modulus: float, delta_t: float, end_time: float, name: str):
-    """The settledBed tutorial's column (50 mm, 1 mm cells, default ν_max) at one E and Δt."""
+def scene_at(youngs_modulus: float, delta_t: float, end_time: float, name: str, outer: int | None = None):
+    """The settledBed tutorial's column (50 mm, 1 mm cells, default ν_max) at one E and Δt (and the
+    outer correctors, each re-evaluating the model, when `outer` is given)."""
     raw = tomllib.loads((ROOT / "tutorials" / "settledBed" / "scene.toml").read_text())
     raw["scene"]["name"] = name
     raw["material"]["youngs_modulus"] = youngs_modulus
@@ -52,6 +58,8 @@ def scene_at(youngs_modulus: float, delta_t: float, end_time: float, name: str):
     steps_per_write = max(1, round(end_time / 5 / delta_t))
     raw["numerics"] = {"delta_t": delta_t, "end_time": end_time, "write_interval": steps_per_write * delta_t}
     raw["numerics"]["end_time"] = 5 * raw["numerics"]["write_interval"]
+    if outer is not None:
+        raw["numerics"]["outer_correctors"] = outer
     return scene_from_dict(raw)
 
 
@@ -62,13 +70,15 @@ def bed_profile(case: Path, scene) -> tuple[np.ndarray, np.ndarray]:
     return (np.arange(scene.mesh.cells_across) + 0.5) * cell, fields.alpha
 
 
-def measure(youngs_modulus: float, steps: int, settle: bool, work: Path, planner: StiffnessPlanner) -> dict:
+def measure(
+    youngs_modulus: float, steps: int, settle: bool, work: Path, planner: StiffnessPlanner, outer: int | None
+) -> dict:
     """One row of the table."""
     errors = planner.errors(youngs_modulus)
     cell = 1e-3
-    delta_t = cell / elastic_wave_speed(youngs_modulus, 2500.0)
+    delta_t = cell / elastic_wave_speed(youngs_modulus, 2500.0) if outer is None else 1e-4
     delta_t = min(delta_t, 1e-4)  # the flow's own step: softer beads need no smaller one
-    short = scene_at(youngs_modulus, delta_t, steps * delta_t, f"E{youngs_modulus:g}_short")
+    short = scene_at(youngs_modulus, delta_t, steps * delta_t, f"E{youngs_modulus:g}_short", outer)
     case = prepare_case(short, work / short.name, overwrite=True)
     started = time.perf_counter()
     run_case(case, short.numerics.end_time, 1, False)
@@ -87,7 +97,7 @@ def measure(youngs_modulus: float, steps: int, settle: bool, work: Path, planner
         "mass_change": math.nan,
     }
     if settle:
-        full = scene_at(youngs_modulus, delta_t, SETTLE, f"E{youngs_modulus:g}")
+        full = scene_at(youngs_modulus, delta_t, SETTLE, f"E{youngs_modulus:g}", outer)
         case = prepare_case(full, work / full.name, overwrite=True)
         started = time.perf_counter()
         run_case(case, full.numerics.end_time, 1, False)
@@ -106,7 +116,7 @@ def measure(youngs_modulus: float, steps: int, settle: bool, work: Path, planner
 def table(rows: list[dict]) -> str:
     """The markdown table."""
     lines = [
-        "| E [Pa] | φ / s/p / T error vs glass at equal p, u' | Δt = Δx/c [s] | wall per step [ms] | "
+        "| E [Pa] | φ / s/p / T error vs glass at equal p, u' | Δt [s] | wall per step [ms] | "
         "wall to settle 0.5 s | max |φ − φ_glass bed| | max |φ − φ_own bed| | mass change |",
         "|---|---|---|---|---|---|---|---|",
     ]
@@ -128,19 +138,29 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument(
         "--settle-up-to", type=float, default=1e7, help="run the column to rest up to this E (default 1e7 Pa)"
     )
+    parser.add_argument(
+        "--outer-correctors",
+        type=int,
+        default=None,
+        help="Δt = 1e-4 s for every E, the model re-evaluated in N outer correctors (all run to rest)",
+    )
     parser.add_argument("--out", type=Path, default=ROOT / "results" / "benchmarks", help="output folder")
     args = parser.parse_args(argv)
     if args.steps < 10:
-        raise SystemExit("benchmarks/stiffness_cost.py: error: --steps must be >= 10")
-    work = args.out / "stiffness_cost"
+        parser.error(f"--steps = {args.steps} is out of range; admissible: >= 10")
+    outer = args.outer_correctors
+    if outer is not None and not 1 <= outer <= 50:
+        parser.error(f"--outer-correctors = {outer} is out of range; admissible: 1..50")
+    settle_up_to = GLASS if outer is not None else args.settle_up_to
+    work = args.out / ("stiffness_cost" if outer is None else f"stiffness_cost_outer{outer}")
     work.mkdir(parents=True, exist_ok=True)
     glass = scene_at(GLASS, 1e-4, 1e-3, "glass").material
     planner = StiffnessPlanner(glass, Effects.all(), None, None, (1.0, 1000.0), (0.01, 10.0))
     rows = [
-        measure(E, args.steps, E <= args.settle_up_to, work, planner)
+        measure(E, args.steps, E <= settle_up_to, work, planner, outer)
         for E in tqdm(MODULI, desc="stiffness", unit="E")
     ]
-    with open(args.out / "stiffness_cost.csv", "w", newline="") as handle:
+    with open(args.out / f"{work.name}.csv", "w", newline="") as handle:
         writer = csv.DictWriter(handle, fieldnames=list(rows[0]))
         writer.writeheader()
         writer.writerows(rows)

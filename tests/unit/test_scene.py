@@ -31,3 +31,20 @@ def test_unknown_kind_and_section() -> None:
         scene_from_dict({"material": material, "flow": {"phi": 1.2}})
     with pytest.raises(ValueError, match=r"material.kn = None .*compliance"):
         scene_from_dict({"material": {"sigma": 1e-3, "rho_p": 2.0, "e": 0.7, "mu": 0.5}})
+
+
+def test_outer_correctors_reach_fv_solution() -> None:
+    """[numerics] outer_correctors = N writes N outer correctors, each correcting the particle model
+    (turbOnFinalIterOnly false); absent, the stock PIMPLE; out of range, a ValueError naming it."""
+    from compliant_spheres.scenes.case_files import fv_solution
+
+    material = {"sigma": 1e-3, "rho_p": 2500.0, "e": 0.7, "mu": 0.5, "youngs_modulus": 6.3e10}
+    scene = scene_from_dict({"material": material, "numerics": {"outer_correctors": 6}})
+    assert fv_solution(scene.numerics)["PIMPLE"]["nOuterCorrectors"] == 6
+    assert fv_solution(scene.numerics)["PIMPLE"]["turbOnFinalIterOnly"] == "false"
+    assert scene_from_dict(tomllib.loads(scene_to_toml(scene))) == scene
+    stock = fv_solution(scene_from_dict({"material": material}).numerics)["PIMPLE"]
+    assert stock["nOuterCorrectors"] == 3 and "turbOnFinalIterOnly" not in stock
+    for bad in (0, 51, 2.5, True, "6"):
+        with pytest.raises(ValueError, match=r"numerics.outer_correctors = .*integer"):
+            scene_from_dict({"material": material, "numerics": {"outer_correctors": bad}})

@@ -13,7 +13,7 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from compliant_spheres.model import dimensionless_model
+from compliant_spheres.model import Closures, dimensionless_model
 
 RCP = 0.64
 
@@ -36,3 +36,13 @@ def test_pressure_keeps_rising() -> None:
     model = dimensionless_model(1e5, e=0.7, mu=0.5)
     phi = np.linspace(model.phic + 0.005, RCP - 0.002, 500)
     assert np.all(np.diff(np.asarray(model.evaluate(phi, 1.0, 0.0).p)) > 0)
+
+
+@pytest.mark.parametrize("kappa_star", [1e5, 1e7, 1e11])
+def test_calibrated_shear_stress_keeps_rising(kappa_star: float) -> None:
+    """With the `calibrated` preset (correlation length saturated at φc) s rises with φ at fixed u'
+    from φc to 0.64: no softening, and the CFD holds homogeneous shear there without bands
+    (tests/openfoam/test_shear_near_rcp.py)."""
+    model = dimensionless_model(kappa_star, e=0.7, mu=0.5, closures=Closures.of_preset("calibrated"))
+    phi = np.linspace(model.phic + 0.005, RCP - 0.002, 2000)
+    assert np.all(np.diff(np.asarray(model.evaluate(phi, 1.0, 0.0).s)) > 0)

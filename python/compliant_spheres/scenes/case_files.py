@@ -16,7 +16,7 @@ from ..model import Effects
 from ..openfoam.foam_files import dimensions, write_dictionary
 
 if TYPE_CHECKING:
-    from .schema import Scene
+    from .schema import Numerics, Scene
 
 LIBRARY = '"libcompliantSpheres.so"'
 ALPHA_MAX = 0.65  # the particle phase's alphaMax (MULES bounds α by it)
@@ -165,7 +165,15 @@ def DictProxy_from(items: list[tuple[str, Any]]) -> DictProxy:
     return proxy
 
 
-def fv_solution(max_iterations: int = 50) -> dict[str, Any]:
+def outer_correctors(numerics: Numerics) -> dict[str, Any]:
+    """PIMPLE's outer correctors: the stock 3 (the model corrected after the last only), or the
+    scene's `outer_correctors`, each re-evaluating the particle model (turbOnFinalIterOnly false)."""
+    if numerics.outer_correctors is None:
+        return {"nOuterCorrectors": 3}
+    return {"nOuterCorrectors": numerics.outer_correctors, "turbOnFinalIterOnly": "false"}
+
+
+def fv_solution(numerics: Numerics, max_iterations: int = 50) -> dict[str, Any]:
     """system/fvSolution: capped iterations (uniform fields stall at round-off), pRef for the closed box."""
     smooth = {"solver": "smoothSolver", "smoother": "symGaussSeidel", "relTol": 0, "maxIter": max_iterations}
     return {
@@ -209,7 +217,7 @@ def fv_solution(max_iterations: int = 50) -> dict[str, Any]:
             ]
         ),
         "PIMPLE": {
-            "nOuterCorrectors": 3,
+            **outer_correctors(numerics),
             "nCorrectors": 1,
             "nNonOrthogonalCorrectors": 0,
             "pRefCell": 0,
@@ -260,5 +268,5 @@ def write_common(
     write_dictionary(constant / "turbulenceProperties.particles", {"simulationType": "RAS", "RAS": ras})
     write_dictionary(system / "controlDict", control_dict(scene))
     write_dictionary(system / "fvSchemes", fv_schemes())
-    write_dictionary(system / "fvSolution", fv_solution())
+    write_dictionary(system / "fvSolution", fv_solution(scene.numerics))
     write_dictionary(system / "decomposeParDict", decompose_par_dict(scene.parallel.ranks))

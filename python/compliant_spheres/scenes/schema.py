@@ -49,6 +49,12 @@ class Numerics:
     # When set, loading caps delta_t at elastic_courant × Δx/c, the time the contact network's
     # elastic wave c = ((π/8) E/ρp)^½ takes to cross the smallest cell (model/stiffness.py)
     elastic_courant: float | None = None
+    # PIMPLE outer correctors per time step, the particle model (T, p, pPrime, ν) re-evaluated in each
+    # (OpenFOAM's turbOnFinalIterOnly false), so that the particle pressure the α equation diffuses
+    # with is that of the step's own α, not the last step's. None: twoPhaseEulerFoam's usual 3 outer
+    # correctors with the model corrected after the last only. Stiff grains in packed beds need it
+    # (docs/hard-cases.md section 5: glass at its own E, Δt = 315 elastic crossing times).
+    outer_correctors: int | None = None
     end_time: float = 0.01  # s
     write_interval: float | None = None  # s; default: end_time
 
@@ -181,9 +187,11 @@ MATERIAL_KEYS = ("sigma", "rho_p", "e", "mu", "beta0", "kn", "youngs_modulus", "
 
 
 def typed(section: str, key: str, value: Any, annotation: str) -> Any:
-    """Check a value against a dataclass field's annotation (int, float, str, optional float)."""
+    """Check a value against a dataclass field's annotation (int, float, str, optional int or float)."""
     name = f"{section}.{key}"
-    if annotation == "int":
+    if annotation == "int | None" and value is None:
+        return None
+    if annotation in ("int", "int | None"):
         if isinstance(value, bool) or not isinstance(value, int):
             raise ValueError(f"{name} = {value!r} must be an integer")
         return value
@@ -217,6 +225,20 @@ def positive(name: str, value: float | None, strictly: bool = True) -> None:
         raise ValueError(f"{name} = {value!r} is out of range; admissible: {'> 0' if strictly else '>= 0'}")
 
 
+MAX_OUTER_CORRECTORS = 50
+
+
+def check_outer_correctors(numerics: Numerics) -> None:
+    """outer_correctors: None or an integer in 1..MAX_OUTER_CORRECTORS."""
+    n = numerics.outer_correctors
+    integer = isinstance(n, int) and not isinstance(n, bool)
+    if n is not None and not (integer and 1 <= n <= MAX_OUTER_CORRECTORS):
+        raise ValueError(
+            f"numerics.outer_correctors = {n!r} is out of range; "
+            f"admissible: an integer 1..{MAX_OUTER_CORRECTORS}"
+        )
+
+
 def check_ranges(fluid: Fluid, mesh: Mesh, numerics: Numerics, parallel: Parallel) -> None:
     """The fluid and numerical ranges (each kind's [flow] dataclass checks its own)."""
     positive("fluid.mu", fluid.mu)
@@ -239,6 +261,7 @@ def check_ranges(fluid: Fluid, mesh: Mesh, numerics: Numerics, parallel: Paralle
             f"numerics.elastic_courant = {numerics.elastic_courant!r} is out of range; "
             "admissible: 0 < value <= 1"
         )
+    check_outer_correctors(numerics)
     positive("numerics.end_time", numerics.end_time)
     positive("numerics.write_interval", numerics.write_interval)
     if numerics.delta_t > numerics.end_time:

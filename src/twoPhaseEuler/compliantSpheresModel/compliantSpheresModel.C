@@ -201,6 +201,15 @@ void Foam::RASModels::compliantSpheresModel::checkAdmissible() const
     const scalar crossing = waveSpeed > 0 ? spacing/waveSpeed : VGREAT;
     const scalar deltaT = this->mesh_.time().deltaTValue();
 
+    // With the model corrected after the last outer corrector only (the
+    // stock PIMPLE), the alpha equation diffuses with the last step's pPrime:
+    // the explicit lag that a stiff jamming front cannot take
+    // (docs/hard-cases.md section 5)
+    const dictionary& solution = this->mesh_.solutionDict();
+    const bool finalOnly =
+        !solution.found("PIMPLE")
+     || solution.subDict("PIMPLE").getOrDefault<bool>("turbOnFinalIterOnly", true);
+
     if (bad >= 0)
     {
         FatalErrorInFunction
@@ -218,7 +227,12 @@ void Foam::RASModels::compliantSpheresModel::checkAdmissible() const
             << " takes to cross a cell of " << spacing << " m." << nl
             << "    Use deltaT <= " << crossing << " s, or a softer numerical"
             << " stiffness (compliant-spheres plan: [model] stiffness ="
-            << " \"plan\", [numerics] elastic_courant)."
+            << " \"plan\", [numerics] elastic_courant)"
+            << (finalOnly
+               ? ", or re-evaluate the particle model in every outer"
+                 " corrector (PIMPLE { turbOnFinalIterOnly false;"
+                 " nOuterCorrectors 3; }, [numerics] outer_correctors)."
+               : ".")
             << " Nothing of this step was written." << nl
             << exit(FatalError);
     }

@@ -35,7 +35,7 @@ from ....model import Effects
 from ....openfoam.environment import foam_environment
 from ....openfoam.foam_files import write_dictionary
 from ....openfoam.run import RunRecord, run_case
-from ...case_files import LIBRARY, decompose_par_dict, model_coefficients
+from ...case_files import LIBRARY, decompose_par_dict, model_coefficients, outer_correctors
 from .flow import PARTICLE_MODELS
 
 if TYPE_CHECKING:
@@ -310,4 +310,7 @@ def write_case(scene: Scene, case: Path) -> None:
         coefficients=coefficients,
     )
     _set_inlet_velocity(Path(case), scene.flow.inlet_velocity)
+    if n.outer_correctors is not None:
+        controls = outer_correctors(n)
+        _edit(Path(case) / "system" / "fvSolution", lambda content: content["PIMPLE"].update(controls))
     write_dictionary(Path(case) / "system" / "decomposeParDict", decompose_par_dict(scene.parallel.ranks))
