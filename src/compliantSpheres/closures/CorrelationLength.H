@@ -27,6 +27,8 @@
 #include "ClosureTable.H"
 #include "../Constants.H"
 
+#include <cmath>
+
 namespace compliantSpheres
 {
 
@@ -47,6 +49,19 @@ const char* const correlationLengthKeyword = "correlationLength";
 namespace correlationLength
 {
 
+//- max(x, 0) without a branch, and exactly (x + |x| is 2x or 0, no
+//  rounding).  Why: phi - phi_0 changes sign at random from one state to
+//  the next (cell to cell), so a branch on it is mispredicted often and
+//  costs more than the division it would skip: 10 % of a simple-shear state
+//  with the default onset 0.49, 20 % with the calibrated 0.39, whose branch
+//  is nearer an even split (benchmarks/core_throughput.sh; docs/dem.md
+//  "Calibration", **Cost**)
+inline double positivePart(double x)
+{
+    return 0.5*(x + std::fabs(x));
+}
+
+//- B = 1 + slope (phi_B - phi_0)^+/(0.64 - phi_B): 1 at or below the onset
 inline double berziVescovi2015
 (
     double phiB,
@@ -55,9 +70,10 @@ inline double berziVescovi2015
     const ClosureConstants& constants
 )
 {
-    const double onset = constants.correlationOnset;
-    if (!(phiB > onset)) return 1;
-    return 1 + slope*(phiB - onset)/(constants::randomClosePacking - phiB);
+    return
+        1
+      + slope*positivePart(phiB - constants.correlationOnset)
+       /(constants::randomClosePacking - phiB);
 }
 
 inline double saturating
