@@ -50,12 +50,12 @@ namespace correlationLength
 {
 
 //- max(x, 0) without a branch, and exactly (x + |x| is 2x or 0, no
-//  rounding).  Why: phi - phi_0 changes sign at random from one state to
-//  the next (cell to cell), so a branch on it is mispredicted often and
-//  costs more than the division it would skip: 10 % of a simple-shear state
-//  with the default onset 0.49, 20 % with the calibrated 0.39, whose branch
-//  is nearer an even split (benchmarks/core_throughput.sh; docs/dem.md
-//  "Calibration", **Cost**)
+//  rounding).  Why: over a batch of states (cells) phi - phi_0 changes sign
+//  unpredictably, so a branch on it is mispredicted often and costs more
+//  than the division it would skip: on random states 10 % of a simple-shear
+//  state with the default onset 0.49, 20 % with the calibrated 0.39, whose
+//  branch is nearer an even split (benchmarks/core_throughput.sh;
+//  docs/dem.md "Calibration", **Cost**)
 inline double positivePart(double x)
 {
     return 0.5*(x + std::fabs(x));
