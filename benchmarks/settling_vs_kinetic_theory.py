@@ -4,7 +4,7 @@ side by side in one run: wall time to rest, and the final bed against the static
 
 All cases are the hard case `glass_settling_column` (30 mm closed column, 1 mm cells, glass beads
 at φ0 = 0.3) written by the settlingColumn kind. compliantSpheres runs three times: at glass's own
-stiffness and the flow's time step (1e-4 s) with the model re-evaluated in each of the scene's 6
+stiffness and the flow's time step (1e-4 s) with the model re-evaluated in each of the scene's 4
 outer correctors and in each of 3 (the stock count), and at the planned stiffness and its elastic
 time step (`stiffness = "plan"`, `elastic_courant = 1`, the stock PIMPLE). Debian's model runs at
 1e-4 s with the stock PIMPLE (3 outer correctors, its kinetic theory corrected after the last),
@@ -126,7 +126,7 @@ def run_variant(name: str, scene, out: Path, kinetic: bool) -> dict:
 def planned(end_time: float):
     """The hard case at the planner's stiffness and its elastic time step, with the stock PIMPLE."""
     text = SCENE.read_text().replace('effects = "all"\n', 'effects = "all"\nstiffness = "plan"\n')
-    text = text.replace("outer_correctors = 6\n", "elastic_courant = 1.0\n")
+    text = text.replace("outer_correctors = 4\n", "elastic_courant = 1.0\n")
     with tempfile.TemporaryDirectory() as folder:
         path = Path(folder) / "planned.toml"
         path.write_text(text)

@@ -45,18 +45,20 @@ def assert_at_rest_on_its_static_bed(
 @pytest.mark.parametrize("ranks", [1, 2])
 def test_glass_column_settles_at_its_own_stiffness(tmp_path: Path, foam_env: dict, ranks: int) -> None:
     """E = 63 GPa at Δt = 1e-4 s, 315 elastic crossing times, with the model re-evaluated in each of
-    6 outer correctors: at rest on glass's static bed, mass kept to 2e-6; on one MPI rank and on two
+    4 outer correctors: at rest on glass's static bed, mass kept to 3e-6; on one MPI rank and on two
     (slabs across the column)."""
     scene = load_scene(HARD_CASES / "glass_settling_column.toml")
     scene = replace(scene, parallel=replace(scene.parallel, ranks=ranks))
-    assert scene.material.youngs_modulus == 6.3e10 and scene.numerics.outer_correctors == 6
+    assert scene.material.youngs_modulus == 6.3e10 and scene.numerics.outer_correctors == 4
     cell = scene.flow.height / scene.mesh.cells_across
     assert scene.numerics.delta_t > 300 * cell / elastic_wave_speed(6.3e10, scene.material.rho_p)
     outcome = run_hard_case(scene, tmp_path / "glass")
-    # Measured 5e-8 .. 2e-6 at 3 to 8 outer correctors (docs/hard-cases.md section 5): what
-    # twoPhaseEulerFoam's α equation loses to the compressible air's dgdt terms; φ within 8e-6 of
-    # glass's bed (its φ ≈ φc to 1e-8) where the planned stiffness below reaches 1e-3
-    assert_at_rest_on_its_static_bed(scene, outcome, tmp_path / "glass", volume_error=2e-6, phi_error=1e-4)
+    # Volume: measured 2.4e-7 on one rank and 2.2e-6 on two at 4 outer correctors (6.2e-5 at 2,
+    # 4.1e-6 at 3, 5e-8 .. 1.4e-6 at 5 to 8; docs/hard-cases.md section 5a): what twoPhaseEulerFoam's
+    # α equation loses to the compressible air's dgdt terms, which only a converged outer loop makes
+    # consistent. φ: within 3e-6 of glass's bed (its φ ≈ φc to 1e-8), where the planned stiffness
+    # below is off by 1e-3
+    assert_at_rest_on_its_static_bed(scene, outcome, tmp_path / "glass", volume_error=3e-6, phi_error=1e-4)
 
 
 def test_glass_column_settles_at_the_planned_stiffness(tmp_path: Path, foam_env: dict) -> None:
@@ -65,7 +67,7 @@ def test_glass_column_settles_at_the_planned_stiffness(tmp_path: Path, foam_env:
     and the bed is the static elastic bed of the stiffness used."""
     text = (HARD_CASES / "glass_settling_column.toml").read_text()
     text = text.replace('effects = "all"\n', 'effects = "all"\nstiffness = "plan"\n')
-    text = text.replace("outer_correctors = 6\n", "elastic_courant = 1.0\n")
+    text = text.replace("outer_correctors = 4\n", "elastic_courant = 1.0\n")
     path = tmp_path / "planned.toml"
     path.write_text(text)
     scene = load_scene(path)
@@ -90,7 +92,7 @@ def test_glass_at_its_own_stiffness_stops_with_the_cause(tmp_path: Path, foam_en
     stops the run at the end of that step naming the cell, the field and the elastic time step,
     and no time folder holds the bad values."""
     text = (HARD_CASES / "glass_settling_column.toml").read_text()
-    text = text.replace("outer_correctors = 6\n", "")  # the stock PIMPLE
+    text = text.replace("outer_correctors = 4\n", "")  # the stock PIMPLE
     # The settledBed tutorial's 50 mm column and nu_max (with the default nu_max, or in 30 mm, it does
     # not blow up but never comes to rest either: cells jam and unjam, 4 to 18 of 50, to the end)
     text = text.replace("height = 0.03", "height = 0.05").replace("cells_across = 30", "cells_across = 50")

@@ -1,6 +1,6 @@
-"""tutorials/columnCollapse: the committed case is what its scene generates, the planner's choice, and
-its first 10 ms with compare.py (the whole 0.4 s run takes about 7 minutes; the collapse to rest is
-tests/openfoam/test_column_collapse_run.py's shortened one)."""
+"""tutorials/columnCollapse: the committed case is what its scene generates, at glass's own
+stiffness, and its first 10 ms with compare.py (the whole 0.4 s run takes about 2 minutes; the
+collapse to rest is tests/openfoam/test_column_collapse_run.py's shortened one)."""
 
 from __future__ import annotations
 
@@ -9,12 +9,12 @@ import shutil
 import subprocess
 from pathlib import Path
 
-import pytest
 from foam_helpers import run, set_entry
 from tutorial_scripts import compare_script
 
 from compliant_spheres.harness.check import check_case
 from compliant_spheres.harness.pipeline import prepare_case
+from compliant_spheres.model.stiffness import elastic_wave_speed
 from compliant_spheres.scenes import load_scene
 
 
@@ -28,12 +28,14 @@ def differing_files(left: Path, right: Path) -> list[str]:
 
 
 def test_committed_case_is_the_scenes(tmp_path: Path, project_root: Path) -> None:
-    """`generate scene.toml` writes the committed case, file for file, at the planned stiffness."""
+    """`generate scene.toml` writes the committed case, file for file, at glass's own stiffness and a
+    time step 160 elastic crossings long, the model re-evaluated in each of 3 outer correctors."""
     tutorial = project_root / "tutorials" / "columnCollapse"
     scene = load_scene(tutorial / "scene.toml")
-    assert scene.model.stiffness == "planned" and scene.model.material_youngs_modulus == 6.3e10
-    assert 1e7 < scene.material.youngs_modulus < 1e8  # the planner's choice at 1 %: about 25 MPa
-    assert scene.numerics.delta_t == pytest.approx(0.002 / 62.9, rel=0.01)  # one elastic crossing
+    assert scene.model.stiffness == "material" and scene.material.youngs_modulus == 6.3e10
+    crossing = 0.002 / elastic_wave_speed(6.3e10, scene.material.rho_p)
+    assert scene.numerics.delta_t == 1e-4 and scene.numerics.delta_t > 150 * crossing
+    assert scene.numerics.outer_correctors == 3
     generated = prepare_case(scene, tmp_path / "case")
     assert differing_files(generated, tutorial / "case") == []
 
