@@ -53,6 +53,7 @@ def test_glass_column_settles_at_its_own_stiffness(tmp_path: Path, foam_env: dic
     cell = scene.flow.height / scene.mesh.cells_across
     assert scene.numerics.delta_t > 300 * cell / elastic_wave_speed(6.3e10, scene.material.rho_p)
     outcome = run_hard_case(scene, tmp_path / "glass")
+    assert "turbOnFinalIterOnly true" not in (tmp_path / "glass" / "log.twoPhaseEulerFoam").read_text()
     # Volume: measured 2.4e-7 on one rank and 2.2e-6 on two at 4 outer correctors (6.2e-5 at 2,
     # 4.1e-6 at 3, 5e-8 .. 1.4e-6 at 5 to 8; docs/hard-cases.md section 5a): what twoPhaseEulerFoam's
     # α equation loses to the compressible air's dgdt terms, which only a converged outer loop makes
@@ -109,4 +110,7 @@ def test_glass_at_its_own_stiffness_stops_with_the_cause(tmp_path: Path, foam_en
     assert "Likely cause: the time step 0.0001 s is" in log and "elastic wave" in log
     assert 'stiffness = "plan"' in log and "Nothing of this step was written" in log
     assert "turbOnFinalIterOnly false" in log and "outer_correctors" in log  # the other way out
+    # and it said so at the start, before the first step: the warning for stiff grains under the stock PIMPLE
+    start = log[: log.index("Starting time loop")]
+    assert "--> FOAM Warning" in start and "PIMPLE turbOnFinalIterOnly true" in start
     assert time_folders(case) == []  # no time written after 0: it stopped before the first write (0.1 s)

@@ -131,6 +131,7 @@ void Foam::RASModels::compliantSpheresModel::readCoefficients()
         << ", tauc " << model_->contactDuration()
         << ", nuMax " << model_->limiters().nuMax
         << endl;
+    warnStiffUnderFinalCorrection();
 }
 
 
@@ -147,6 +148,57 @@ Foam::RASModels::compliantSpheresModel::evaluate
     const scalar shearRate = std::sqrt(2*(deviatoricD && deviatoricD));
     const scalar divU = tr(D);
     return model_->evaluate(modelVolumeFraction(alpha), shearRate, divU);
+}
+
+
+bool Foam::RASModels::compliantSpheresModel::correctedOnFinalIterationOnly() const
+{
+    // twoPhaseEulerFoam calls correct() when pimple.turbCorr(): after every
+    // outer corrector with turbOnFinalIterOnly false, else after the last
+    const dictionary& solution = this->mesh_.solutionDict();
+    return
+        !solution.found("PIMPLE")
+     || solution.subDict("PIMPLE").getOrDefault<bool>
+        (
+            "turbOnFinalIterOnly", true
+        );
+}
+
+
+void Foam::RASModels::compliantSpheresModel::warnStiffUnderFinalCorrection() const
+{
+    const ::compliantSpheres::Material& material = model_->material();
+    if (!model_->effects().contactNetwork || !material.hasStiffness())
+    {
+        return;
+    }
+    // The jammed network's pPrime = (pi/8) E (eq. 44 at fixed u') and its
+    // wave c = (pPrime/rhoP)^1/2 against the smallest cell spacing
+    const scalar waveSpeed = std::sqrt
+    (
+        ::compliantSpheres::constants::pi/8
+       *material.resolvedYoungsModulus()/material.rhoP
+    );
+    const scalar spacing = 1/returnReduce
+    (
+        max(this->mesh_.deltaCoeffs().primitiveField()), maxOp<scalar>()
+    );
+    const scalar crossings =
+        this->mesh_.time().deltaTValue()*waveSpeed/spacing;
+    if (crossings > 1 && correctedOnFinalIterationOnly())
+    {
+        WarningInFunction
+            << typeName << ": the time step is " << crossings << " times the "
+            << spacing/waveSpeed << " s the contact network's elastic wave"
+            << " (c = ((pi/8) E/rhoP)^1/2 = " << waveSpeed << " m/s) takes to"
+            << " cross a cell, and the model is corrected after the last outer"
+            << " corrector only (PIMPLE turbOnFinalIterOnly true): where these"
+            << " grains pack, the alpha solve uses the last step's pPrime and"
+            << " the bed blows up or never comes to rest. Set PIMPLE {"
+            << " turbOnFinalIterOnly false; nOuterCorrectors 3; } (or more),"
+            << " or deltaT <= " << spacing/waveSpeed << " s with a softer"
+            << " numerical stiffness (compliant-spheres plan)." << endl;
+    }
 }
 
 
@@ -201,14 +253,7 @@ void Foam::RASModels::compliantSpheresModel::checkAdmissible() const
     const scalar crossing = waveSpeed > 0 ? spacing/waveSpeed : VGREAT;
     const scalar deltaT = this->mesh_.time().deltaTValue();
 
-    // With the model corrected after the last outer corrector only (the
-    // stock PIMPLE), the alpha equation diffuses with the last step's pPrime:
-    // the explicit lag that a stiff jamming front cannot take
-    // (docs/hard-cases.md section 5)
-    const dictionary& solution = this->mesh_.solutionDict();
-    const bool finalOnly =
-        !solution.found("PIMPLE")
-     || solution.subDict("PIMPLE").getOrDefault<bool>("turbOnFinalIterOnly", true);
+    const bool finalOnly = correctedOnFinalIterationOnly();
 
     if (bad >= 0)
     {

@@ -182,6 +182,18 @@ class compliantSpheresModel
         //  pPrime (tangent)
         void correctFluxSlope();
 
+        //- Whether the solver corrects the model after its last outer
+        //  corrector only (PIMPLE turbOnFinalIterOnly, true by default):
+        //  then every alpha solve of a step uses the last step's pPrime
+        bool correctedOnFinalIterationOnly() const;
+
+        //- Warn, once, where the grains' contact network is stiffer than
+        //  the time step resolves (Delta t above the time its elastic wave
+        //  takes to cross a cell) while the model is corrected after the
+        //  last outer corrector only: a packed bed then blows up or never
+        //  comes to rest (docs/hard-cases.md section 5a)
+        void warnStiffUnderFinalCorrection() const;
+
         //- Stop the run, before anything is written (as each outer
         //  iteration builds the momentum equations, and in correct()), where the flow
         //  solution has left the model's domain: alpha outside
