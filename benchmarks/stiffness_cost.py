@@ -12,10 +12,10 @@ For each E, side by side in one run:
 
 With `--outer-correctors N` the other route: every E at the flow's time step (1e-4 s) with the
 particle model re-evaluated in each of N outer correctors ([numerics] outer_correctors), all run
-to rest.
+to 0.5 s.
 
     nice -n 10 .venv/bin/python benchmarks/stiffness_cost.py [--steps 300] [--settle-up-to 1e7]
-    nice -n 10 .venv/bin/python benchmarks/stiffness_cost.py --outer-correctors 6
+    nice -n 10 .venv/bin/python benchmarks/stiffness_cost.py --outer-correctors 4
 
 Prints a markdown table (docs/performance.md "Stiffness") and writes results/benchmarks/stiffness_cost.csv.
 """
@@ -142,7 +142,7 @@ def main(argv: list[str] | None = None) -> int:
         "--outer-correctors",
         type=int,
         default=None,
-        help="Δt = 1e-4 s for every E, the model re-evaluated in N outer correctors (all run to rest)",
+        help="Δt = 1e-4 s for every E, the model re-evaluated in N outer correctors (all run to 0.5 s)",
     )
     parser.add_argument("--out", type=Path, default=ROOT / "results" / "benchmarks", help="output folder")
     args = parser.parse_args(argv)

@@ -109,6 +109,22 @@ def test_generate_writes_the_tutorials_case(tmp_path: Path, project_root: Path) 
         assert (case / name).read_bytes() == (tutorial_folder / "compliantSpheres" / name).read_bytes(), name
 
 
+def test_outer_correctors_reach_the_examples_pimple(tmp_path: Path, project_root: Path) -> None:
+    """`[numerics] outer_correctors` edits the example's own PIMPLE (it keeps its other entries);
+    absent, the example's PIMPLE is as shipped."""
+    text = (project_root / "tutorials" / "fluidisedBed" / "scene.toml").read_text()
+    scene = tmp_path / "scene.toml"
+    scene.write_text(text.replace("delta_t = 2e-4 ", "outer_correctors = 5\ndelta_t = 2e-4 "))
+    assert main(["generate", str(scene), "--case", str(tmp_path / "case")]) == 0
+    pimple = ParsedParameterFile(str(tmp_path / "case" / "system" / "fvSolution"))["PIMPLE"]
+    shipped = ParsedParameterFile(str(example_path() / "system" / "fvSolution"))["PIMPLE"]
+    assert pimple["nOuterCorrectors"] == 5 and str(pimple["turbOnFinalIterOnly"]) == "false"
+    assert {key: pimple[key] for key in shipped if key != "nOuterCorrectors"} == {
+        key: value for key, value in shipped.items() if key != "nOuterCorrectors"
+    }
+    assert "turbOnFinalIterOnly" not in shipped
+
+
 def test_shortened_tutorial_runs_both_models_and_passes_its_checks(
     tmp_path: Path, project_root: Path
 ) -> None:
