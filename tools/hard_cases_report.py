@@ -28,6 +28,7 @@ from tqdm import tqdm
 from compliant_spheres import stress_matrix as matrix
 from compliant_spheres.harness.hard_cases import HardCaseOutcome, run_hard_case
 from compliant_spheres.scenes import load_scene
+from compliant_spheres.scenes.schema import Scene
 from compliant_spheres.table import INPUT_COLUMNS, evaluate_rows
 
 ROOT = Path(__file__).resolve().parent.parent  # the checkout this tool is part of
@@ -134,6 +135,12 @@ def run_bad_inputs() -> dict[str, tuple[int, int]]:
     return counts
 
 
+def time_steps(scene: Scene) -> int:
+    """The run's time steps (the log has one `compliantSpheres:` line per outer corrector that
+    corrects the model, so with outer_correctors it has several a step)."""
+    return round(scene.numerics.end_time / scene.numerics.delta_t)
+
+
 def _cases_table(results: list[tuple[str, HardCaseOutcome, str]]) -> list[str]:
     """The markdown table of the CFD hard cases."""
     lines = [
@@ -151,7 +158,7 @@ def _cases_table(results: list[tuple[str, HardCaseOutcome, str]]) -> list[str]:
             else "FAIL: " + "; ".join(p.splitlines()[0] for p in outcome.problems)
         )
         lines.append(
-            f"| `{name}` | {outcome.scene.kind} | {len(outcome.counts) - 1} | {outcome.end_time_reached} "
+            f"| `{name}` | {outcome.scene.kind} | {time_steps(outcome.scene)} | {outcome.end_time_reached} "
             f"| {counts.get('jammed')} | {counts.get('rcpLimited')} | {counts.get('rigidLimited')} "
             f"| {counts.get('nuCapped')} (max {outcome.largest('nuCapped') if outcome.counts else '–'}) "
             f"| {fields.alpha.max():.5f} (0.65) | {fields.T.min():.3g} | {finite} | {verdict}; {note} |"
