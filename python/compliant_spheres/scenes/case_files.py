@@ -89,12 +89,7 @@ def phase_properties(scene: Scene) -> dict[str, Any]:
 def thermophysical_properties(
     density: float | None, viscosity: float, heat_capacity: float, molecular_weight: float = 100.0
 ) -> dict[str, Any]:
-    """A phase of constant density (rhoConst) or, with density None, a perfect gas.
-
-    The gas's energy is its sensible enthalpy: twoPhaseEulerFoam v1912 writes the internal-energy
-    form of the second phase's pressure work with p ∂α1/∂t where it should be p ∂α2/∂t
-    (`EEqns.H`, E2Eqn), which heats the air by 23 K above a settling front and cools it by 30 K
-    at the bed (measured, with either particle model); its enthalpy form, −α2 ∂p/∂t, is right."""
+    """A phase of constant density (rhoConst) or, with density None, a perfect gas."""
     equation_of_state = {"rho": density} if density is not None else {}
     return {
         "thermoType": {
@@ -104,7 +99,7 @@ def thermophysical_properties(
             "thermo": "hConst",
             "equationOfState": "rhoConst" if density is not None else "perfectGas",
             "specie": "specie",
-            "energy": "sensibleInternalEnergy" if density is not None else "sensibleEnthalpy",
+            "energy": "sensibleInternalEnergy",
         },
         "mixture": {
             "specie": {"molWeight": molecular_weight},
