@@ -14,6 +14,7 @@ from PyFoam.Basics.DataStructures import DictProxy
 
 from ..model import Effects
 from ..openfoam.foam_files import dimensions, write_dictionary
+from .schema import GAS_ENERGIES
 
 if TYPE_CHECKING:
     from .schema import Numerics, Scene
@@ -87,7 +88,11 @@ def phase_properties(scene: Scene) -> dict[str, Any]:
 
 
 def thermophysical_properties(
-    density: float | None, viscosity: float, heat_capacity: float, molecular_weight: float = 100.0
+    density: float | None,
+    viscosity: float,
+    heat_capacity: float,
+    molecular_weight: float = 100.0,
+    energy: str = "sensibleInternalEnergy",
 ) -> dict[str, Any]:
     """A phase of constant density (rhoConst) or, with density None, a perfect gas."""
     equation_of_state = {"rho": density} if density is not None else {}
@@ -99,7 +104,7 @@ def thermophysical_properties(
             "thermo": "hConst",
             "equationOfState": "rhoConst" if density is not None else "perfectGas",
             "specie": "specie",
-            "energy": "sensibleInternalEnergy",
+            "energy": energy,
         },
         "mixture": {
             "specie": {"molWeight": molecular_weight},
@@ -254,7 +259,9 @@ def write_common(
     )
     write_dictionary(
         constant / "thermophysicalProperties.air",
-        thermophysical_properties(None, scene.fluid.mu, 1007.0, scene.fluid.molecular_weight),
+        thermophysical_properties(
+            None, scene.fluid.mu, 1007.0, scene.fluid.molecular_weight, scene.fluid.energy or GAS_ENERGIES[0]
+        ),
     )
     write_dictionary(constant / "turbulenceProperties.air", {"simulationType": "laminar"})
     ras: dict[str, Any] = {

@@ -31,6 +31,11 @@ class Fluid:
 
     mu: float = 1.84e-5  # dynamic viscosity, Pa s
     molecular_weight: float = 28.9  # kg/kmol
+    # The gas's energy variable. twoPhaseEulerFoam v1912 writes phase 2's pressure work in the
+    # internal-energy form with p ∂α1/∂t for p ∂α2/∂t (EEqns.H, E2Eqn): the air heats by 20–30 K
+    # where α changes fast (docs/hard-cases.md section 5a). "sensibleEnthalpy" avoids it; None is
+    # Debian's examples' "sensibleInternalEnergy", which every result here was measured with.
+    energy: str | None = None
 
 
 @dataclass(frozen=True)
@@ -67,6 +72,7 @@ class Parallel:
 
 
 STIFFNESS_CHOICES = ("material", "plan", "planned")
+GAS_ENERGIES = ("sensibleInternalEnergy", "sensibleEnthalpy")
 PRESSURE_FLUXES = ("tangent", "secant")
 
 
@@ -243,6 +249,10 @@ def check_ranges(fluid: Fluid, mesh: Mesh, numerics: Numerics, parallel: Paralle
     """The fluid and numerical ranges (each kind's [flow] dataclass checks its own)."""
     positive("fluid.mu", fluid.mu)
     positive("fluid.molecular_weight", fluid.molecular_weight)
+    if fluid.energy is not None and fluid.energy not in GAS_ENERGIES:
+        raise ValueError(
+            f"fluid.energy = {fluid.energy!r} is out of range; admissible: {', '.join(GAS_ENERGIES)}"
+        )
     if not 2 <= mesh.cells_across <= MAX_CELLS:
         raise ValueError(
             f"mesh.cells_across = {mesh.cells_across} is out of range; admissible: 2..{MAX_CELLS}"
