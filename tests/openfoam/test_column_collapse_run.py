@@ -97,7 +97,9 @@ def test_frictional_base_slips_and_runs_farther(rough_base: Path, tmp_path: Path
 
 
 def test_stock_tangent_flux_blows_the_free_face_out(tmp_path: Path, foam_env: dict) -> None:
-    """The stock flux pPrime snGrad(α): faster than free fall within 2 ms, and the check says so."""
+    """The stock flux pPrime snGrad(α): faster than free fall within 2 ms, and the check says so
+    (with the gas's default internal-energy form; with its enthalpy form the face stays at 0.28 m/s
+    for 10 ms at this E: docs/hard-cases.md section 5a)."""
     report = check_case(collapse(tmp_path, "tangent", 0.002, 0.0005, tutorial_column=True))
     assert not report.within_free_fall, report.table()
     assert not report.passed
