@@ -34,6 +34,49 @@ double statesPerSecond
        /benchmarkCore::evaluationSeconds(model, phi, shearRate, divU, checksum);
 }
 
+
+//- Median states per second of the default and the calibrated model, in
+//  simple shear and with div(u) != 0, the four measurements interleaved
+//  over 5 repeats so that load drift hits both presets alike
+struct PresetComparison
+{
+    double shear, calibratedShear, compressible, calibratedCompressible;
+};
+
+PresetComparison comparePresets
+(
+    const compliantSpheres::Model& model,
+    const compliantSpheres::Model& calibrated,
+    const std::vector<double>& phi,
+    const std::vector<double>& shearRate,
+    const std::vector<double>& divU,
+    double& checksum
+)
+{
+    const std::vector<double> zero(phi.size(), 0.0);
+    std::vector<double> shear, calibratedShear, compressible, calibratedCompressible;
+    for (int repeat = 0; repeat < 5; ++repeat)
+    {
+        shear.push_back(statesPerSecond(model, phi, shearRate, zero, checksum));
+        calibratedShear.push_back
+        (
+            statesPerSecond(calibrated, phi, shearRate, zero, checksum)
+        );
+        compressible.push_back(statesPerSecond(model, phi, shearRate, divU, checksum));
+        calibratedCompressible.push_back
+        (
+            statesPerSecond(calibrated, phi, shearRate, divU, checksum)
+        );
+    }
+    return
+    {
+        benchmarkCore::median(shear),
+        benchmarkCore::median(calibratedShear),
+        benchmarkCore::median(compressible),
+        benchmarkCore::median(calibratedCompressible)
+    };
+}
+
 } // End anonymous namespace
 
 
@@ -53,7 +96,7 @@ int main()
     std::uniform_real_distribution<double> volumeFraction(0, 0.7);
     std::uniform_real_distribution<double> logShearRate(-1, 2);
     std::uniform_real_distribution<double> divergence(-10, 10);
-    std::vector<double> phi(n), shearRate(n), zero(n, 0.0), divU(n);
+    std::vector<double> phi(n), shearRate(n), divU(n);
     for (std::size_t i = 0; i < n; ++i)
     {
         phi[i] = volumeFraction(random);
@@ -62,54 +105,31 @@ int main()
     }
 
     double checksum = 0;
-    std::vector<double> simpleShear, compressible, calibratedShear, calibratedCompressible;
-    for (int repeat = 0; repeat < 5; ++repeat)
-    {
-        simpleShear.push_back(statesPerSecond(model, phi, shearRate, zero, checksum));
-        calibratedShear.push_back(statesPerSecond(calibrated, phi, shearRate, zero, checksum));
-        compressible.push_back(statesPerSecond(model, phi, shearRate, divU, checksum));
-        calibratedCompressible.push_back
-        (
-            statesPerSecond(calibrated, phi, shearRate, divU, checksum)
-        );
-    }
-    const double shearCost =
-        benchmarkCore::median(simpleShear)/benchmarkCore::median(calibratedShear);
-    const double solveCost =
-        benchmarkCore::median(compressible)
-       /benchmarkCore::median(calibratedCompressible);
+    const PresetComparison full =
+        comparePresets(model, calibrated, phi, shearRate, divU, checksum);
     std::printf("compliantSpheres C++ core, %zu states, median of 5 repeats, 1 core\n", n);
-    std::printf("simple shear (div(u) = 0):  %.3g states/s\n", benchmarkCore::median(simpleShear));
-    std::printf("div(u) != 0 (T solve):      %.3g states/s\n", benchmarkCore::median(compressible));
+    std::printf("simple shear (div(u) = 0):  %.3g states/s\n", full.shear);
+    std::printf("div(u) != 0 (T solve):      %.3g states/s\n", full.compressible);
     std::printf
     (
         "calibrated preset: simple shear %.3g states/s (cost %.3f x default),"
         " div(u) != 0 %.3g states/s (cost %.3f x default)\n",
-        benchmarkCore::median(calibratedShear), shearCost,
-        benchmarkCore::median(calibratedCompressible), solveCost
+        full.calibratedShear, full.shear/full.calibratedShear,
+        full.calibratedCompressible, full.compressible/full.calibratedCompressible
     );
 
     // The same comparison on dense states only, phi uniform in [0.45, 0.64]
     // (the range of issue 17's targets and of dense CFD cells)
     std::uniform_real_distribution<double> dense(0.45, 0.64);
     for (std::size_t i = 0; i < n; ++i) phi[i] = dense(random);
-    std::vector<double> denseShear, denseCalibrated, denseSolve, denseCalibratedSolve;
-    for (int repeat = 0; repeat < 5; ++repeat)
-    {
-        denseShear.push_back(statesPerSecond(model, phi, shearRate, zero, checksum));
-        denseCalibrated.push_back(statesPerSecond(calibrated, phi, shearRate, zero, checksum));
-        denseSolve.push_back(statesPerSecond(model, phi, shearRate, divU, checksum));
-        denseCalibratedSolve.push_back
-        (
-            statesPerSecond(calibrated, phi, shearRate, divU, checksum)
-        );
-    }
+    const PresetComparison denseStates =
+        comparePresets(model, calibrated, phi, shearRate, divU, checksum);
     std::printf
     (
         "dense states (0.45 <= phi <= 0.64): calibrated cost %.3f x default in simple"
         " shear, %.3f x with div(u) != 0\n",
-        benchmarkCore::median(denseShear)/benchmarkCore::median(denseCalibrated),
-        benchmarkCore::median(denseSolve)/benchmarkCore::median(denseCalibratedSolve)
+        denseStates.shear/denseStates.calibratedShear,
+        denseStates.compressible/denseStates.calibratedCompressible
     );
     std::printf("(checksum %.6g)\n", checksum);
     return 0;

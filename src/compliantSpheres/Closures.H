@@ -78,39 +78,39 @@ struct Closures
     //- Reject a closure that is not set, or constants out of range
     void check() const
     {
-        if (!radial || !radial->g0 || !radial->g0Prime || !radial->contact)
-        {
-            throw InputError
-            (
-                radialDistributionKeyword, "(none)",
-                closureNames(radialDistributions)
-            );
-        }
-        if (!restitution || !restitution->epsilon)
-        {
-            throw InputError
-            (
-                effectiveRestitutionKeyword, "(none)",
-                closureNames(effectiveRestitutions)
-            );
-        }
-        if (!correlation || !correlation->bracket)
-        {
-            throw InputError
-            (
-                correlationLengthKeyword, "(none)",
-                closureNames(correlationLengths)
-            );
-        }
-        if (!critical || !critical->phic)
-        {
-            throw InputError
-            (
-                criticalVolumeFractionKeyword, "(none)",
-                closureNames(criticalVolumeFractions)
-            );
-        }
+        require
+        (
+            radial && radial->g0 && radial->g0Prime && radial->contact,
+            radialDistributionKeyword, radialDistributions
+        );
+        require
+        (
+            restitution && restitution->epsilon,
+            effectiveRestitutionKeyword, effectiveRestitutions
+        );
+        require
+        (
+            correlation && correlation->bracket,
+            correlationLengthKeyword, correlationLengths
+        );
+        require
+        (
+            critical && critical->phic,
+            criticalVolumeFractionKeyword, criticalVolumeFractions
+        );
         constants.check();
+    }
+
+private:
+
+    //- Throw the family's InputError (its keyword, its table's names) unless set
+    template<class Table>
+    static void require(bool set, const char* keyword, const Table& table)
+    {
+        if (!set)
+        {
+            throw InputError(keyword, "(none)", closureNames(table));
+        }
     }
 };
 
