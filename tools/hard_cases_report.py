@@ -240,6 +240,8 @@ def render(
         "- (3) `jammed_plug_sheared_bed`: a bed in static elastic equilibrium sheared by its top wall; the",
         "  bottom cells, where the yield stress η p_el exceeds the uniform shear stress, are an unsheared",
         "  plug at the default ν_max (their velocity < 1e-4 of the wall's), the top shears.",
+        "- (3b) `glass_bed_under_sheared_liquid` (issue 14): the same at glass's E (63 GPa) under a liquid",
+        "  that the wall drags, the bed's top free so that its weight confines it (section 5a).",
         "- (4) `restitution_0.99`, `restitution_0.1`, `frictionless_near_rcp` (μ = 0: φc = 0.634,",
         "  φ = 0.63995, every cell rcp-limited); (5) `rigid_above_phic`: rigid spheres at φ = 0.62 > φc,",
         "  every cell rigid-limited and reported `collisional`, equal to the reference in CFD mode.",

@@ -57,12 +57,12 @@ def write_case(scene: Scene, case: Path) -> None:
     write_dictionary(case / "system" / "blockMeshDict", mesh)
     walls = column.boundary(PATCHES, column.on_walls(PATCHES, {"type": "noSlip"}))
     zero_gradient = column.boundary(PATCHES, column.on_walls(PATCHES, {"type": "zeroGradient"}))
-    for phase in ("particles", "air"):
+    for phase in ("particles", scene.fluid.phase):
         write_field(case, f"U.{phase}", "vector", dimensions(length=1, time=-1), uniform((0, 0, 0)), walls)
     phi = scene.flow.phi
     write_field(case, "alpha.particles", "scalar", dimensions(), uniform(phi), zero_gradient)
-    write_field(case, "alpha.air", "scalar", dimensions(), uniform(1 - phi), zero_gradient)
-    column.write_temperatures(case, PATCHES)
+    write_field(case, f"alpha.{scene.fluid.phase}", "scalar", dimensions(), uniform(1 - phi), zero_gradient)
+    column.write_temperatures(case, PATCHES, scene.fluid.phase)
     column.write_pressure_and_model_fields(case, PATCHES)
     write_common(scene, case, gravity=(0.0, 0.0, 0.0))
 

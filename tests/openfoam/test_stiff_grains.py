@@ -45,7 +45,7 @@ def assert_at_rest_on_its_static_bed(
 @pytest.mark.parametrize("ranks", [1, 2])
 def test_glass_column_settles_at_its_own_stiffness(tmp_path: Path, foam_env: dict, ranks: int) -> None:
     """E = 63 GPa at Δt = 1e-4 s, 315 elastic crossing times, with the model re-evaluated in each of
-    4 outer correctors: at rest on glass's static bed, mass kept to 3e-6; on one MPI rank and on two
+    4 outer correctors: at rest on glass's static bed, mass kept to 1e-6; on one MPI rank and on two
     (slabs across the column)."""
     scene = load_scene(HARD_CASES / "glass_settling_column.toml")
     scene = replace(scene, parallel=replace(scene.parallel, ranks=ranks))
@@ -54,12 +54,13 @@ def test_glass_column_settles_at_its_own_stiffness(tmp_path: Path, foam_env: dic
     assert scene.numerics.delta_t > 300 * cell / elastic_wave_speed(6.3e10, scene.material.rho_p)
     outcome = run_hard_case(scene, tmp_path / "glass")
     assert "turbOnFinalIterOnly true" not in (tmp_path / "glass" / "log.twoPhaseEulerFoam").read_text()
-    # Volume: measured 2.4e-7 on one rank and 2.2e-6 on two at 4 outer correctors (6.2e-5 at 2,
-    # 4.1e-6 at 3, 5e-8 .. 1.4e-6 at 5 to 8; docs/hard-cases.md section 5a): what twoPhaseEulerFoam's
-    # α equation loses to the compressible air's dgdt terms, which only a converged outer loop makes
-    # consistent. φ: within 3e-6 of glass's bed (its φ ≈ φc to 1e-8), where the planned stiffness
-    # below is off by 1e-3
-    assert_at_rest_on_its_static_bed(scene, outcome, tmp_path / "glass", volume_error=3e-6, phi_error=1e-4)
+    # Volume: measured 5.5e-7 on one rank and 5.4e-7 on two at 4 outer correctors, with α's implicit
+    # correction solved by PCG to round-off (6e-6 at 3, 2.4e-7 at 6, 2.7e-7 at 8; docs/hard-cases.md
+    # section 5a): what twoPhaseEulerFoam's α equation loses to the compressible air's dgdt terms,
+    # which only a converged outer loop makes consistent; the issue asks 1e-6. φ: within 5.2e-5 of
+    # glass's bed (its φ ≈ φc to 1e-8; 1.1e-5 on two ranks), where the planned stiffness below is
+    # off by 1e-3
+    assert_at_rest_on_its_static_bed(scene, outcome, tmp_path / "glass", volume_error=1e-6, phi_error=1e-4)
 
 
 def test_glass_column_settles_at_the_planned_stiffness(tmp_path: Path, foam_env: dict) -> None:
@@ -114,3 +115,44 @@ def test_glass_at_its_own_stiffness_stops_with_the_cause(tmp_path: Path, foam_en
     start = log[: log.index("Starting time loop")]
     assert "--> FOAM Warning" in start and "PIMPLE turbOnFinalIterOnly true" in start
     assert time_folders(case) == []  # no time written after 0: it stopped before the first write (0.1 s)
+
+
+def test_glass_plug_under_a_sheared_liquid(tmp_path: Path, foam_env: dict) -> None:
+    """A jammed plug under a sheared layer at glass's own E (630 elastic crossing times a step):
+    a 10 mm bed under a liquid the top wall drags, its top free so that its pressure is its weight
+    and not the fill of a closed cell. Stable; the bottom cells an unsheared plug (ν = ν_max,
+    speeds < 1e-4 of the wall's) under a sheared top; the particle volume kept to round-off; the
+    sheared layer about as deep as where the static bed's yield stress η p_el reaches the liquid's
+    shear stress μ du/dy."""
+    from compliant_spheres.scenes.kinds.couette import cell_centres_y
+    from compliant_spheres.scenes.kinds.sheared_bed.case import static_bed, yield_depth
+
+    scene = load_scene(HARD_CASES / "glass_bed_under_sheared_liquid.toml")
+    assert scene.material.youngs_modulus == 6.3e10 and scene.fluid.phase == "liquid"
+    cell = scene.flow.gap / scene.mesh.cells_across
+    assert scene.numerics.delta_t > 600 * cell / elastic_wave_speed(6.3e10, scene.material.rho_p)
+    outcome = run_hard_case(scene, tmp_path / "plug")
+    assert outcome.end_time_reached and not outcome.problems, "\n".join(outcome.problems)
+    assert outcome.check is not None and outcome.check.passed, outcome.check.table()
+    fields, wall = outcome.fields, scene.flow.wall_velocity
+    y = cell_centres_y(scene)
+    bed = y < scene.flow.bed_top
+    u = fields.U[0]
+    capped = fields.nut >= scene.model.nu_max * (1 - 1e-12)
+    assert np.count_nonzero(capped[:5]) >= 4, fields.nut[:8]  # the bottom is a plug ...
+    assert np.abs(u[bed][:10]).max() < 1e-4 * wall, u[:10]  # ... that does not move
+    assert u[bed][-1] > 0.05 * wall  # the bed's top does
+    # Volume: measured 1e-11 (the α correction solved by PCG; the smoother left 2.7e-7)
+    volume = fields.alpha.sum() / static_bed(scene).sum() - 1
+    assert abs(volume) < 1e-9, volume
+    # The liquid's shear stress, from its velocity between the bed and the wall (the cells above the
+    # bed's particles), and the depth of the sheared layer: the deepest cell faster than 1e-3 of
+    # the wall, against the depth where the static bed's yield stress reaches that stress
+    liquid = fields.alpha < 1e-6
+    slope = np.polyfit(y[liquid], u[liquid], 1)[0]
+    stress = scene.fluid.viscosity * slope
+    sheared = y[bed & (np.abs(u) > 1e-3 * wall)]
+    depth = scene.flow.bed_top - (sheared.min() - 0.5 * cell)
+    predicted = yield_depth(scene, stress)
+    assert 5.0 < stress < 10.0, stress  # μ U/(gap − bed_depth) = 10 Pa if the bed's top were at rest
+    assert abs(depth - predicted) <= 3 * cell, (depth, predicted)

@@ -5,6 +5,7 @@ from __future__ import annotations
 import tomllib
 from pathlib import Path
 
+import numpy as np
 import pytest
 
 from compliant_spheres.scenes import load_scene, scene_from_dict
@@ -63,3 +64,44 @@ def test_gas_energy_is_a_choice() -> None:
     assert scene_from_dict(tomllib.loads(scene_to_toml(scene))) == scene
     with pytest.raises(ValueError, match=r"fluid.energy = 'enthalpy' is out of range; admissible: "):
         scene_from_dict({"material": material, "fluid": {"energy": "enthalpy"}})
+
+
+def test_a_liquid_is_a_choice(tmp_path: Path) -> None:
+    """[fluid] density (with mu) makes the fluid a liquid: OpenFOAM's perfectFluid holding that
+    density at the cases' 1e5 Pa and 300 K, its phase named liquid in every file; shearedBed's
+    bed_depth puts it above a bed whose top is free; bad values are ValueErrors naming the key."""
+    from compliant_spheres.scenes.case_files import LIQUID_GAS_CONSTANT, fluid_properties
+    from compliant_spheres.scenes.kinds.sheared_bed.case import static_bed, write_case
+    from compliant_spheres.scenes.kinds.static_bed import fluid_density
+
+    material = {"sigma": 1e-3, "rho_p": 2500.0, "e": 0.7, "mu": 0.5, "youngs_modulus": 6.3e10}
+    raw = {
+        "scene": {"kind": "shearedBed"},
+        "material": material,
+        "fluid": {"density": 1260.0, "mu": 1.0},
+        "flow": {"gap": 0.015, "bed_depth": 0.01},
+        "mesh": {"cells_across": 30, "cells_along": 1},
+    }
+    scene = scene_from_dict(raw)
+    assert scene.fluid.phase == "liquid" and fluid_density(scene) == 1260.0
+    assert scene_from_dict(tomllib.loads(scene_to_toml(scene))) == scene
+    liquid = fluid_properties(scene)
+    assert liquid["thermoType"]["equationOfState"] == "perfectFluid"
+    state = liquid["mixture"]["equationOfState"]
+    assert state["R"] == LIQUID_GAS_CONSTANT
+    assert state["rho0"] + 1e5 / (state["R"] * 300.0) == pytest.approx(1260.0, rel=1e-14)  # ρ0 + p/(R T)
+    phi = static_bed(scene)
+    assert np.all(phi[:20] > scene.reference().phic) and np.all(phi[20:] == 0.0)  # the bed, the liquid
+    write_case(scene, tmp_path)
+    assert (tmp_path / "0" / "alpha.liquid").is_file() and not (tmp_path / "0" / "alpha.air").exists()
+    assert "(particles in liquid)" in (tmp_path / "constant" / "phaseProperties").read_text()
+    air = scene_from_dict({"material": material})
+    assert air.fluid.phase == "air" and fluid_properties(air)["thermoType"]["equationOfState"] == "perfectGas"
+    with pytest.raises(ValueError, match=r"fluid.density .*needs fluid.mu"):
+        scene_from_dict({**raw, "fluid": {"density": 1260.0}})
+    with pytest.raises(ValueError, match=r"fluid.density = -1.0 is out of range; admissible: > 0"):
+        scene_from_dict({**raw, "fluid": {"density": -1.0, "mu": 1.0}})
+    with pytest.raises(
+        ValueError, match=r"flow.bed_depth = 0.02 is out of range; admissible: 0 < bed_depth < gap"
+    ):
+        scene_from_dict({**raw, "flow": {"gap": 0.015, "bed_depth": 0.02}})

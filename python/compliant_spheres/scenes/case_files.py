@@ -14,6 +14,7 @@ from PyFoam.Basics.DataStructures import DictProxy
 
 from ..model import Effects
 from ..openfoam.foam_files import dimensions, write_dictionary
+from .kinds.periodic_column import GAS_PRESSURE, GAS_TEMPERATURE
 from .schema import GAS_ENERGIES
 
 if TYPE_CHECKING:
@@ -61,30 +62,37 @@ def model_coefficients(scene: Scene) -> dict[str, Any]:
 
 
 def phase_properties(scene: Scene) -> dict[str, Any]:
-    """constant/phaseProperties: particles in air, drag and virtual mass as Debian's fluidisedBed."""
+    """constant/phaseProperties: particles in the fluid, drag and virtual mass as Debian's fluidisedBed."""
+    fluid = scene.fluid.phase
     return {
-        "phases": ["particles", "air"],
+        "phases": ["particles", fluid],
         "particles": {
             "diameterModel": "constant",
             "constantCoeffs": {"d": scene.material.sigma},
             "alphaMax": ALPHA_MAX,
             "residualAlpha": 1e-6,
         },
-        "air": {"diameterModel": "constant", "constantCoeffs": {"d": 1}, "residualAlpha": 0},
-        "blending": {"default": {"type": "none", "continuousPhase": "air"}},
-        "sigma": ["(particles and air)", 0],
+        fluid: {"diameterModel": "constant", "constantCoeffs": {"d": 1}, "residualAlpha": 0},
+        "blending": {"default": {"type": "none", "continuousPhase": fluid}},
+        "sigma": [f"(particles and {fluid})", 0],
         "aspectRatio": [],
         "drag": [
-            "(particles in air)",
+            f"(particles in {fluid})",
             {"type": "GidaspowErgunWenYu", "residualRe": 1e-3, "swarmCorrection": {"type": "none"}},
         ],
-        "virtualMass": ["(particles in air)", {"type": "constantCoefficient", "Cvm": 0.5}],
-        "heatTransfer": ["(particles in air)", {"type": "RanzMarshall", "residualAlpha": 1e-3}],
+        "virtualMass": [f"(particles in {fluid})", {"type": "constantCoefficient", "Cvm": 0.5}],
+        "heatTransfer": [f"(particles in {fluid})", {"type": "RanzMarshall", "residualAlpha": 1e-3}],
         "lift": [],
         "wallLubrication": [],
         "turbulentDispersion": [],
         "pMin": 10000,
     }
+
+
+# A liquid's compressibility ψ = 1/(R T) in OpenFOAM's perfectFluid: R = 3000 J/(kg K) as Debian's
+# bubbleColumn tutorial's water (sound speed (R T)^½ ≈ 950 m/s at 300 K); it only keeps the closed
+# box's pressure equation regular, like the gas's ψ.
+LIQUID_GAS_CONSTANT = 3000.0
 
 
 def thermophysical_properties(
@@ -93,26 +101,48 @@ def thermophysical_properties(
     heat_capacity: float,
     molecular_weight: float = 100.0,
     energy: str = "sensibleInternalEnergy",
+    liquid_at: tuple[float, float] | None = None,
 ) -> dict[str, Any]:
-    """A phase of constant density (rhoConst) or, with density None, a perfect gas."""
-    equation_of_state = {"rho": density} if density is not None else {}
+    """A phase of constant density (rhoConst), or, with density None, a perfect gas; with
+    `liquid_at` = (p, T), a liquid of `density` at that p and T (perfectFluid)."""
+    if liquid_at is not None:
+        pressure, temperature = liquid_at
+        rho0 = density - pressure / (LIQUID_GAS_CONSTANT * temperature)  # ρ = ρ0 + p/(R T)
+        equation, coefficients = "perfectFluid", {"R": LIQUID_GAS_CONSTANT, "rho0": rho0}
+    elif density is not None:
+        equation, coefficients = "rhoConst", {"rho": density}
+    else:
+        equation, coefficients = "perfectGas", {}
     return {
         "thermoType": {
             "type": "heRhoThermo",
             "mixture": "pureMixture",
             "transport": "const",
             "thermo": "hConst",
-            "equationOfState": "rhoConst" if density is not None else "perfectGas",
+            "equationOfState": equation,
             "specie": "specie",
             "energy": energy,
         },
         "mixture": {
             "specie": {"molWeight": molecular_weight},
-            "equationOfState": equation_of_state,
+            "equationOfState": coefficients,
             "thermodynamics": {"Cp": heat_capacity, "Hf": 0},
             "transport": {"mu": viscosity, "Pr": 0.7},
         },
     }
+
+
+def fluid_properties(scene: Scene) -> dict[str, Any]:
+    """constant/thermophysicalProperties.<fluid>: the scene's gas or liquid, at 1e5 Pa and 300 K."""
+    fluid = scene.fluid
+    return thermophysical_properties(
+        fluid.density,
+        fluid.viscosity,
+        fluid.heat_capacity,
+        fluid.molecular_weight,
+        fluid.energy or GAS_ENERGIES[0],
+        liquid_at=None if fluid.density is None else (GAS_PRESSURE, GAS_TEMPERATURE),
+    )
 
 
 def control_dict(scene: Scene) -> dict[str, Any]:
@@ -178,6 +208,9 @@ def outer_correctors(numerics: Numerics) -> dict[str, Any]:
     return {"nOuterCorrectors": numerics.outer_correctors, "turbOnFinalIterOnly": "false"}
 
 
+ALPHA_MAX_ITERATIONS = 1000  # a cap only: 1-D columns need 6–13, the collapse's mesh more
+
+
 def fv_solution(numerics: Numerics, max_iterations: int = 50) -> dict[str, Any]:
     """system/fvSolution: capped iterations (uniform fields stall at round-off), pRef for the closed box."""
     smooth = {"solver": "smoothSolver", "smoother": "symGaussSeidel", "relTol": 0, "maxIter": max_iterations}
@@ -187,12 +220,19 @@ def fv_solution(numerics: Numerics, max_iterations: int = 50) -> dict[str, Any]:
                 (
                     '"alpha.*"',
                     {
-                        **smooth,
+                        # The implicit phase-pressure correction of α is symmetric (ddt + laplacian):
+                        # conjugate gradients solve it to round-off, where a smoother capped at
+                        # max_iterations left residuals that the particle volume lost or gained
+                        # (1e-7..2e-6 a run at glass's stiffness; docs/hard-cases.md section 5a)
+                        "solver": "PCG",
+                        "preconditioner": "DIC",
+                        "relTol": 0,
+                        "maxIter": ALPHA_MAX_ITERATIONS,
                         "nAlphaCorr": 1,
                         "nAlphaSubCycles": 2,
                         "smoothLimiter": 0.1,
                         "implicitPhasePressure": "yes",
-                        "tolerance": 1e-10,
+                        "tolerance": 1e-14,
                         "minIter": 1,
                     },
                 ),
@@ -257,13 +297,9 @@ def write_common(
         constant / "thermophysicalProperties.particles",
         thermophysical_properties(scene.material.rho_p, 0.0, 6000.0),
     )
-    write_dictionary(
-        constant / "thermophysicalProperties.air",
-        thermophysical_properties(
-            None, scene.fluid.mu, 1007.0, scene.fluid.molecular_weight, scene.fluid.energy or GAS_ENERGIES[0]
-        ),
-    )
-    write_dictionary(constant / "turbulenceProperties.air", {"simulationType": "laminar"})
+    fluid = scene.fluid.phase
+    write_dictionary(constant / f"thermophysicalProperties.{fluid}", fluid_properties(scene))
+    write_dictionary(constant / f"turbulenceProperties.{fluid}", {"simulationType": "laminar"})
     ras: dict[str, Any] = {
         "RASModel": "compliantSpheres",
         "turbulence": "on",

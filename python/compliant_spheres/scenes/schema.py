@@ -23,19 +23,41 @@ from ..model.presets import PRESETS
 
 @dataclass(frozen=True)
 class Fluid:
-    """The interstitial gas: air as a perfect gas (1e5 Pa, 300 K: ρ ≈ 1.16 kg/m³).
+    """The interstitial fluid: air as a perfect gas (1e5 Pa, 300 K: ρ ≈ 1.16 kg/m³), or, with
+    `density`, a liquid (OpenFOAM's perfectFluid, ρ = ρ0 + p/(R T)).
 
-    A compressible gas is what makes twoPhaseEulerFoam's pressure equation regular in a
-    closed box: its pEqn sets no reference level, the gas's ψ ∂p/∂t term does.
+    A compressible fluid is what makes twoPhaseEulerFoam's pressure equation regular in a
+    closed box: its pEqn sets no reference level, the fluid's ψ ∂p/∂t term does (a rhoConst
+    air makes the closed box's pressure diverge, measured; docs/hard-cases.md section 5a).
     """
 
-    mu: float = 1.84e-5  # dynamic viscosity, Pa s
-    molecular_weight: float = 28.9  # kg/kmol
-    # The gas's energy variable. twoPhaseEulerFoam v1912 writes phase 2's pressure work in the
+    mu: float | None = None  # dynamic viscosity, Pa s; default: air's 1.84e-5 (a liquid must give it)
+    molecular_weight: float = 28.9  # kg/kmol (the gas's; a liquid's does not enter its density)
+    # The density of a liquid at the cases' 1e5 Pa and 300 K, kg/m³; None: the perfect gas above
+    density: float | None = None
+    # The fluid's energy variable. twoPhaseEulerFoam v1912 writes phase 2's pressure work in the
     # internal-energy form with p ∂α1/∂t for p ∂α2/∂t (EEqns.H, E2Eqn): the air heats by 20–30 K
     # where α changes fast (docs/hard-cases.md section 5a). "sensibleEnthalpy" avoids it; None is
     # Debian's examples' "sensibleInternalEnergy", which every result here was measured with.
     energy: str | None = None
+
+    @property
+    def phase(self) -> str:
+        """The fluid phase's name in the case (its fields are alpha.<phase>, U.<phase>, ...)."""
+        return "air" if self.density is None else "liquid"
+
+    @property
+    def viscosity(self) -> float:
+        """μ [Pa s]: the scene's, else air's."""
+        return AIR_VISCOSITY if self.mu is None else self.mu
+
+    @property
+    def heat_capacity(self) -> float:
+        """Cp [J/(kg K)]: air's or water's (the runs are isothermal; it sets only the energy scale)."""
+        return 1007.0 if self.density is None else 4195.0
+
+
+AIR_VISCOSITY = 1.84e-5  # Pa s, at 300 K
 
 
 @dataclass(frozen=True)
@@ -248,6 +270,11 @@ def check_outer_correctors(numerics: Numerics) -> None:
 def check_ranges(fluid: Fluid, mesh: Mesh, numerics: Numerics, parallel: Parallel) -> None:
     """The fluid and numerical ranges (each kind's [flow] dataclass checks its own)."""
     positive("fluid.mu", fluid.mu)
+    positive("fluid.density", fluid.density)
+    if fluid.density is not None and fluid.mu is None:
+        raise ValueError(
+            "fluid.density (a liquid) needs fluid.mu, the liquid's viscosity in Pa s; admissible: > 0"
+        )
     positive("fluid.molecular_weight", fluid.molecular_weight)
     if fluid.energy is not None and fluid.energy not in GAS_ENERGIES:
         raise ValueError(

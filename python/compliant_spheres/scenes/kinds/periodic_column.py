@@ -15,7 +15,7 @@ import numpy as np
 
 from ...openfoam.foam_files import dimensions, uniform, write_field
 
-GAS_PRESSURE = 1e5  # Pa: the initial p and p_rgh of the perfect-gas air
+GAS_PRESSURE = 1e5  # Pa: the initial p and p_rgh of the fluid (the perfect-gas air or a liquid)
 GAS_TEMPERATURE = 300.0  # K: both phases, uniform (the runs are isothermal)
 
 
@@ -80,9 +80,9 @@ def on_walls(patches: ColumnPatches, entry: dict[str, Any]) -> dict[str, Any]:
     return {wall: dict(entry) for wall in patches.walls}
 
 
-def write_temperatures(case: Path, patches: ColumnPatches) -> None:
-    """T.particles and T.air: uniform, insulated walls."""
-    for phase in ("particles", "air"):
+def write_temperatures(case: Path, patches: ColumnPatches, fluid: str) -> None:
+    """T.particles and T.<fluid>: uniform, insulated walls."""
+    for phase in ("particles", fluid):
         write_field(
             case,
             f"T.{phase}",

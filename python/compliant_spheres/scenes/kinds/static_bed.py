@@ -1,7 +1,7 @@
 """The reference's static elastic bed under gravity, shared by settlingColumn and shearedBed.
 
 At rest (u' = 0, ∇·u = 0: T = 0) the elastic pressure p_el = (π/8) E (φ − φc) of the contact
-network carries the weight: dp/dy = −(ρp − ρ_air) φ g, solved downwards from a bed top where p = 0.
+network carries the weight: dp/dy = −(ρp − ρ_f) φ g, solved downwards from a bed top where p = 0.
 The scene's [flow] gives g.
 """
 
@@ -20,8 +20,10 @@ if TYPE_CHECKING:
 GAS_CONSTANT = 8314.46  # J/(kmol K)
 
 
-def air_density(scene: Scene) -> float:
-    """ρ_air of the case's perfect gas at 1e5 Pa and 300 K."""
+def fluid_density(scene: Scene) -> float:
+    """ρ of the case's fluid at 1e5 Pa and 300 K: the perfect gas's, or the liquid's as given."""
+    if scene.fluid.density is not None:
+        return scene.fluid.density
     return GAS_PRESSURE * scene.fluid.molecular_weight / (GAS_CONSTANT * GAS_TEMPERATURE)
 
 
@@ -43,9 +45,9 @@ def _static_pressure_curve(scene: Scene) -> tuple[np.ndarray, np.ndarray]:
 
 
 def integrate_down(scene: Scene, top: float, y: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-    """φ(y) and p(y) below a bed top, from dp/dy = −(ρp − ρ_air) φ g, p(top) = 0, p = p_ref(φ)."""
+    """φ(y) and p(y) below a bed top, from dp/dy = −(ρp − ρ_f) φ g, p(top) = 0, p = p_ref(φ)."""
     phi_curve, p_curve = _static_pressure_curve(scene)
-    weight = (scene.material.rho_p - air_density(scene)) * scene.flow.g
+    weight = (scene.material.rho_p - fluid_density(scene)) * scene.flow.g
     steps = 4000
     depth = np.linspace(top, 0.0, steps + 1)
     dz = top / steps

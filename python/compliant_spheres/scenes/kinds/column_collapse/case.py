@@ -184,24 +184,25 @@ def particle_velocity_boundary(flow: ColumnCollapse) -> dict:
 
 
 def write_fields(scene: Scene, case: Path, mesh: CollapseMesh) -> None:
-    """0/: the column at rest in still air; the atmosphere an open boundary at GAS_PRESSURE."""
+    """0/: the column at rest in still fluid; the atmosphere an open boundary at GAS_PRESSURE."""
     walls = ("base", "backWall", "endWall")
     alpha = initial_alpha(scene, mesh)
     velocity = dimensions(length=1, time=-1)
     at_rest = uniform((0, 0, 0))
+    fluid = scene.fluid.phase
     write_field(case, "U.particles", "vector", velocity, at_rest, particle_velocity_boundary(scene.flow))
-    air = {wall: {"type": "noSlip"} for wall in walls}
-    air["atmosphere"] = {"type": "pressureInletOutletVelocity", "phi": "phi.air", "value": at_rest}
-    write_field(case, "U.air", "vector", velocity, at_rest, boundary(air))
+    fluid_u = {wall: {"type": "noSlip"} for wall in walls}
+    fluid_u["atmosphere"] = {"type": "pressureInletOutletVelocity", "phi": f"phi.{fluid}", "value": at_rest}
+    write_field(case, f"U.{fluid}", "vector", velocity, at_rest, boundary(fluid_u))
     zero_gradient = boundary({patch: {"type": "zeroGradient"} for patch in PATCHES})
-    for name, values in (("alpha.particles", alpha), ("alpha.air", 1.0 - alpha)):
+    for name, values in (("alpha.particles", alpha), (f"alpha.{fluid}", 1.0 - alpha)):
         field = Field([float(v) for v in values], name="List<scalar>")
         write_field(case, name, "scalar", dimensions(), field, zero_gradient)
     temperature = dimensions(temperature=1)
     write_field(case, "T.particles", "scalar", temperature, uniform(GAS_TEMPERATURE), zero_gradient)
-    outflow_t = {"type": "inletOutlet", "phi": "phi.air", "inletValue": uniform(GAS_TEMPERATURE)}
-    air_t = {**{wall: {"type": "zeroGradient"} for wall in walls}, "atmosphere": outflow_t}
-    write_field(case, "T.air", "scalar", temperature, uniform(GAS_TEMPERATURE), boundary(air_t))
+    outflow_t = {"type": "inletOutlet", "phi": f"phi.{fluid}", "inletValue": uniform(GAS_TEMPERATURE)}
+    fluid_t = {**{wall: {"type": "zeroGradient"} for wall in walls}, "atmosphere": outflow_t}
+    write_field(case, f"T.{fluid}", "scalar", temperature, uniform(GAS_TEMPERATURE), boundary(fluid_t))
     pressure = dimensions(mass=1, length=-1, time=-2)
     gas = uniform(GAS_PRESSURE)
     calculated = boundary({patch: {"type": "calculated", "value": gas} for patch in PATCHES})

@@ -54,7 +54,7 @@ def write_case(scene: Scene, case: Path) -> None:
         PATCHES.top: {"type": "fixedValue", "value": uniform((wall_velocity, 0, 0))},
     }
     zero_gradient = boundary(column.on_walls(PATCHES, {"type": "zeroGradient"}))
-    for phase in ("particles", "air"):
+    for phase in ("particles", scene.fluid.phase):
         write_field(
             case,
             f"U.{phase}",
@@ -64,7 +64,7 @@ def write_case(scene: Scene, case: Path) -> None:
             boundary(moving),
         )
     write_field(case, "alpha.particles", "scalar", dimensions(), uniform(phi), zero_gradient)
-    write_field(case, "alpha.air", "scalar", dimensions(), uniform(1 - phi), zero_gradient)
-    column.write_temperatures(case, PATCHES)
+    write_field(case, f"alpha.{scene.fluid.phase}", "scalar", dimensions(), uniform(1 - phi), zero_gradient)
+    column.write_temperatures(case, PATCHES, scene.fluid.phase)
     column.write_pressure_and_model_fields(case, PATCHES)
     write_common(scene, case, gravity=(0.0, 0.0, 0.0))

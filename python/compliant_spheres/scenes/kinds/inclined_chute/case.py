@@ -146,12 +146,12 @@ def write_case(scene: Scene, case: Path) -> None:
     particle_walls = dict(walls)
     if scene.flow.base == "JohnsonJackson":
         particle_walls[PATCHES.bottom] = johnson_jackson_entry(scene.flow.specularity)
-    for phase, entries in (("particles", particle_walls), ("air", walls)):
+    for phase, entries in (("particles", particle_walls), (scene.fluid.phase, walls)):
         write_field(case, f"U.{phase}", "vector", dimensions(length=1, time=-1), velocity, boundary(entries))
-    for name, values in (("alpha.particles", alpha), ("alpha.air", 1.0 - alpha)):
+    for name, values in (("alpha.particles", alpha), (f"alpha.{scene.fluid.phase}", 1.0 - alpha)):
         field = Field([float(v) for v in values], name="List<scalar>")
         write_field(case, name, "scalar", dimensions(), field, zero_gradient)
-    column.write_temperatures(case, PATCHES)
+    column.write_temperatures(case, PATCHES, scene.fluid.phase)
     column.write_pressure_and_model_fields(case, PATCHES)
     write_dictionary(case / "system" / "fvOptions", fv_options(scene))
     slip = WALL_SLIP_ALPHA_MAX if scene.flow.base == "JohnsonJackson" else None

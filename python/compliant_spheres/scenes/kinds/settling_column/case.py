@@ -71,11 +71,11 @@ def write_case(scene: Scene, case: Path) -> None:
         PATCHES, column.on_walls(PATCHES, {"type": "fixedValue", "value": uniform((0, 0, 0))})
     )
     zero_gradient = column.boundary(PATCHES, column.on_walls(PATCHES, {"type": "zeroGradient"}))
-    for phase in ("particles", "air"):
+    for phase in ("particles", scene.fluid.phase):
         write_field(case, f"U.{phase}", "vector", dimensions(length=1, time=-1), uniform((0, 0, 0)), at_rest)
     write_field(case, "alpha.particles", "scalar", dimensions(), uniform(phi), zero_gradient)
-    write_field(case, "alpha.air", "scalar", dimensions(), uniform(1 - phi), zero_gradient)
-    column.write_temperatures(case, PATCHES)
+    write_field(case, f"alpha.{scene.fluid.phase}", "scalar", dimensions(), uniform(1 - phi), zero_gradient)
+    column.write_temperatures(case, PATCHES, scene.fluid.phase)
     column.write_pressure_and_model_fields(case, PATCHES)
     write_common(scene, case, gravity=(0.0, -scene.flow.g, 0.0))
 

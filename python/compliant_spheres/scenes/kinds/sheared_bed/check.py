@@ -13,6 +13,8 @@ from typing import TYPE_CHECKING
 
 import numpy as np
 
+from ..couette import cell_centres_y
+
 if TYPE_CHECKING:
     from ....openfoam.read import CaseFields
     from ...schema import Scene
@@ -28,7 +30,7 @@ class PlugReport:
     time: str
     plug_cells: int
     plug_speed: float  # max |u| over the plug / wall speed (0 without a plug)
-    top_speed: float  # u of the top cell / wall speed
+    top_speed: float  # u of the bed's top cell / wall speed
     tolerance: float
 
     @property
@@ -40,7 +42,7 @@ class PlugReport:
         """Plug cells, plug speed and top speed in one line."""
         return (
             f"{'pass' if self.passed else 'FAIL'}; plug: {self.plug_cells} bottom cells at ν_max, speed "
-            f"≤ {self.plug_speed:.1e} of the wall's; top cell at {self.top_speed:.2f} of it"
+            f"≤ {self.plug_speed:.1e} of the wall's; bed's top cell at {self.top_speed:.2f} of it"
         )
 
     def table(self) -> str:
@@ -49,13 +51,15 @@ class PlugReport:
             f"{self.case} at t = {self.time}: jammed plug under a sheared layer\n"
             f"  plug cells (nu = nu_max)       {self.plug_cells}\n"
             f"  max plug speed / wall speed    {self.plug_speed:.3e}   (tolerance {self.tolerance:g})\n"
-            f"  top cell speed / wall speed    {self.top_speed:.3f}\n" + ("PASS" if self.passed else "FAIL")
+            f"  bed top cell / wall speed      {self.top_speed:.3f}\n" + ("PASS" if self.passed else "FAIL")
         )
 
 
 def check_plug(case: Path, scene: Scene, fields: CaseFields, tolerance: float = TOLERANCE) -> PlugReport:
     """The plug cells of a run sheared bed and how fast they move."""
-    plug = fields.nut >= scene.model.nu_max * (1 - 1e-12)
+    bed = cell_centres_y(scene) < scene.flow.bed_top
+    plug = bed & (fields.nut >= scene.model.nu_max * (1 - 1e-12))
     u, wall = fields.U[0], max(scene.flow.wall_velocity, 1e-300)
     plug_speed = float(np.abs(u[plug]).max() / wall) if plug.any() else 0.0
-    return PlugReport(Path(case), fields.time, int(plug.sum()), plug_speed, float(u[-1] / wall), tolerance)
+    top_speed = float(u[bed][-1] / wall)
+    return PlugReport(Path(case), fields.time, int(plug.sum()), plug_speed, top_speed, tolerance)
