@@ -2,18 +2,19 @@
 """The glass settling column with compliantSpheres and with Debian's kineticTheory + JohnsonJacksonSchaeffer,
 side by side in one run: wall time to rest, and the final bed against the static elastic bed.
 
-All cases are the hard case `glass_settling_column` (30 mm closed column, 1 mm cells, glass beads
-at φ0 = 0.3) written by the settlingColumn kind. compliantSpheres runs three times: at glass's own
+All cases are the hard case `glass_settling_column` (30 mm closed column, 1 mm cells, glass beads at
+φ0 = 0.3) written by the settlingColumn kind. compliantSpheres runs three times: at glass's own
 stiffness and the flow's time step (1e-4 s) with the model re-evaluated in each of the scene's 4
 outer correctors and in each of 3 (the stock count), and at the planned stiffness and its elastic
-time step (`stiffness = "plan"`, `elastic_courant = 1`, the stock PIMPLE). Debian's model runs at
-1e-4 s with the stock PIMPLE (3 outer correctors, its kinetic theory corrected after the last),
-with the kinetic theory of Debian's fluidisedBed example (equilibrium, Gidaspow viscosity and
-conductivity, Lun pressure, SinclairJackson g0, alphaMax 0.62, alphaMinFriction 0.5) and the
-frictional model the issue names, JohnsonJacksonSchaeffer (Fr 0.05, η 2, p 5, φ 28.5°,
-alphaDeltaMin 0.05: the example's JohnsonJackson constants; the internal friction angle of μ = 0.5
-would be 26.6°). All write every 0.01 s; "at rest" is the first written time from which no cell
-of the bed (α > φc/2) moves faster than 1 cm/s. The runs follow one another on one core.
+time step (`stiffness = "plan"`, `elastic_courant = 1`, 4 outer correctors: with the stock PIMPLE
+and the gas's energy right it over-compacts). Debian's model runs at 1e-4 s with the stock PIMPLE (3
+outer correctors, its kinetic theory corrected after the last), with the kinetic theory of Debian's
+fluidisedBed example (equilibrium, Gidaspow viscosity and conductivity, Lun pressure,
+SinclairJackson g0, alphaMax 0.62, alphaMinFriction 0.5) and the frictional model the issue names,
+JohnsonJacksonSchaeffer (Fr 0.05, η 2, p 5, φ 28.5°, alphaDeltaMin 0.05: the example's
+JohnsonJackson constants; the internal friction angle of μ = 0.5 would be 26.6°). All write every
+0.01 s; "at rest" is the first written time from which no cell of the bed (α > φc/2) moves faster
+than 1 cm/s. The runs follow one another on one core.
 
     nice -n 10 .venv/bin/python benchmarks/settling_vs_kinetic_theory.py [--end-time 0.3]
 
@@ -124,9 +125,9 @@ def run_variant(name: str, scene, out: Path, kinetic: bool) -> dict:
 
 
 def planned(end_time: float):
-    """The hard case at the planner's stiffness and its elastic time step, with the stock PIMPLE."""
+    """The hard case at the planner's stiffness and its elastic time step, 4 outer correctors."""
     text = SCENE.read_text().replace('effects = "all"\n', 'effects = "all"\nstiffness = "plan"\n')
-    text = text.replace("outer_correctors = 4\n", "elastic_courant = 1.0\n")
+    text = text.replace("outer_correctors = 4\n", "outer_correctors = 4\nelastic_courant = 1.0\n")
     with tempfile.TemporaryDirectory() as folder:
         path = Path(folder) / "planned.toml"
         path.write_text(text)
@@ -161,7 +162,7 @@ def main(argv: list[str] | None = None) -> int:
     )
     print("|---|---|---|---|---|---|---|---|---|")
     for r in rows:
-        rest = "never" if r["at_rest_s"] is None else f"{r['at_rest_s']:g}"
+        rest = "never" if r["at_rest_s"] is None else f"{r['at_rest_s']:.3g}"
         print(
             f"| {r['model']} | {r['delta_t']:.3g} | {r['steps']} | {r['wall_s']:.0f} | {rest} | "
             f"{r['bed_top_mm']:.2f} | {r['max_phi_error']:.2e} | {r['phi_bottom']:.4f} | "

@@ -5,9 +5,8 @@ The kind's own check must pass: α finite and in [0, 1), the particle volume kep
 beyond the foot, no deposit cell faster than free fall from the top, and the deposit at rest
 before the end. The stock form of the particle-pressure flux (pressure_flux = "tangent":
 pPrime snGrad(α), with pPrime = (π/8) E across the jammed column's free face) is run too, on the
-tutorial's column (4 cm by 2 cm, 2 mm cells) for its first 2 ms: it throws the face outward
-faster than free fall, which the check catches (the check can fail, and the secant flux is what
-keeps the collapse physical).
+tutorial's column (4 cm by 2 cm, 2 mm cells, glass's own E) for its first 2 ms: α leaves its range
+within 5 steps and the library stops the run; the secant flux keeps the same face within free fall.
 """
 
 from __future__ import annotations
@@ -20,6 +19,8 @@ from PyFoam.RunDictionary.ParsedParameterFile import ParsedParameterFile
 
 from compliant_spheres.harness.check import check_case
 from compliant_spheres.harness.pipeline import run_scene
+from compliant_spheres.openfoam.read import time_folders
+from compliant_spheres.openfoam.run import RunError
 from compliant_spheres.scenes import scene_from_dict
 
 SCENE = {
@@ -96,19 +97,36 @@ def test_frictional_base_slips_and_runs_farther(rough_base: Path, tmp_path: Path
     assert "nonuniform" in str(written["boundaryField"]["base"]["value"])
 
 
+def glass_column(tmp_path: Path, flux: str) -> Path:
+    """The tutorial's column at glass's own E, its 3 outer correctors and Δt, for 2 ms (20 steps)."""
+    raw = {key: dict(value) for key, value in SCENE.items()}
+    raw["material"]["youngs_modulus"] = 6.3e10
+    raw["flow"].update(height=0.04, length=0.02)
+    raw["mesh"]["cells_across"] = 10
+    raw["model"]["pressure_flux"] = flux
+    raw["numerics"] = {"delta_t": 1e-4, "outer_correctors": 3, "end_time": 0.002, "write_interval": 0.0005}
+    case = tmp_path / f"glass_{flux}"
+    run_scene(scene_from_dict(raw), case)
+    return case
+
+
 def test_stock_tangent_flux_blows_the_free_face_out(tmp_path: Path, foam_env: dict) -> None:
-    """The stock flux pPrime snGrad(α): faster than free fall within 2 ms, and the check says so
-    (with the gas's default internal-energy form; with its enthalpy form the face stays at 0.28 m/s
-    for 10 ms at this E: docs/hard-cases.md section 5a)."""
-    report = check_case(collapse(tmp_path, "tangent", 0.002, 0.0005, tutorial_column=True))
-    assert not report.within_free_fall, report.table()
-    assert not report.passed
-    assert "EXCEEDED" in report.table()
-    assert report.history.deposit_speeds.max() > 2 * report.free_fall_speed
+    """The stock flux pPrime snGrad(α) at glass's E: the jammed column's free face feels (π/8) E
+    times the jump of α; within the first 5 steps α leaves [0, 1) (measured: −0.2 … 3.5, the air
+    at −622 K) and the library stops the run, naming α and the elastic time step, before anything
+    is written. (At 25 MPa, where this test ran before, the face's 2 ms blow-out needed the gas's
+    internal-energy sign error too: docs/hard-cases.md section 5a.)"""
+    with pytest.raises(RunError):
+        glass_column(tmp_path, "tangent")
+    log = (tmp_path / "glass_tangent" / "log.twoPhaseEulerFoam").read_text()
+    assert "compliantSpheres: at t = 0.0005" in log and "outside the admissible range 0 <= alpha < 1" in log
+    assert "elastic wave" in log
+    assert time_folders(tmp_path / "glass_tangent") == []
 
 
 def test_secant_flux_keeps_the_first_milliseconds_within_free_fall(tmp_path: Path, foam_env: dict) -> None:
-    """The same 2 ms with the secant flux: the face falls and slides, no faster than free fall."""
-    report = check_case(collapse(tmp_path, "secant", 0.002, 0.0005, tutorial_column=True))
-    assert report.within_free_fall, report.table()
-    assert report.volume_error < 1e-6
+    """The same 2 ms with the secant flux: the face falls and slides, no faster than free fall
+    (measured 0.09 m/s against 0.89), the particle volume kept (measured 2.4e-11)."""
+    report = check_case(glass_column(tmp_path, "secant"))
+    assert report.in_domain and report.within_free_fall, report.table()
+    assert report.volume_error < 1e-8

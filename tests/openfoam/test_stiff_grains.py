@@ -4,6 +4,7 @@ planner's numerical stiffness and the elastic time step, with the real Debian so
 
 from __future__ import annotations
 
+import tomllib
 from dataclasses import replace
 from pathlib import Path
 
@@ -14,12 +15,14 @@ from compliant_spheres.harness.check import check_case
 from compliant_spheres.harness.hard_cases import HardCaseOutcome, run_hard_case
 from compliant_spheres.harness.pipeline import run_scene
 from compliant_spheres.model.stiffness import elastic_wave_speed
-from compliant_spheres.openfoam.read import time_folders
+from compliant_spheres.openfoam.read import read_internal_field, time_folders
 from compliant_spheres.openfoam.run import RunError
-from compliant_spheres.scenes import load_scene
+from compliant_spheres.scenes import load_scene, scene_from_dict
+from compliant_spheres.scenes.kinds.fluidised_bed.history import BedHistory, bed_history
 from compliant_spheres.scenes.schema import Scene
 
 HARD_CASES = Path(__file__).resolve().parents[1] / "hard_cases"
+TUTORIALS = Path(__file__).resolve().parents[2] / "tutorials"
 
 
 def assert_at_rest_on_its_static_bed(
@@ -45,7 +48,7 @@ def assert_at_rest_on_its_static_bed(
 @pytest.mark.parametrize("ranks", [1, 2])
 def test_glass_column_settles_at_its_own_stiffness(tmp_path: Path, foam_env: dict, ranks: int) -> None:
     """E = 63 GPa at Δt = 1e-4 s, 315 elastic crossing times, with the model re-evaluated in each of
-    4 outer correctors: at rest on glass's static bed, mass kept to 1e-6; on one MPI rank and on two
+    4 outer correctors: at rest on glass's static bed, mass kept to 1e-8; on one MPI rank and on two
     (slabs across the column)."""
     scene = load_scene(HARD_CASES / "glass_settling_column.toml")
     scene = replace(scene, parallel=replace(scene.parallel, ranks=ranks))
@@ -54,39 +57,39 @@ def test_glass_column_settles_at_its_own_stiffness(tmp_path: Path, foam_env: dic
     assert scene.numerics.delta_t > 300 * cell / elastic_wave_speed(6.3e10, scene.material.rho_p)
     outcome = run_hard_case(scene, tmp_path / "glass")
     assert "turbOnFinalIterOnly true" not in (tmp_path / "glass" / "log.twoPhaseEulerFoam").read_text()
-    # Volume: measured 5.5e-7 on one rank and 5.4e-7 on two at 4 outer correctors, with α's implicit
-    # correction solved by PCG to round-off (6e-6 at 3, 2.4e-7 at 6, 2.7e-7 at 8; docs/hard-cases.md
-    # section 5a): what twoPhaseEulerFoam's α equation loses to the compressible air's dgdt terms,
-    # which only a converged outer loop makes consistent; the issue asks 1e-6. φ: within 5.2e-5 of
-    # glass's bed (its φ ≈ φc to 1e-8; 1.1e-5 on two ranks), where the planned stiffness below is
-    # off by 1e-3
-    assert_at_rest_on_its_static_bed(scene, outcome, tmp_path / "glass", volume_error=1e-6, phi_error=1e-4)
+    # Volume: measured +1.6e-9 on one rank and +2.5e-9 on two (3e-9 .. 4e-9 at 3 and 6 outer
+    # correctors; docs/hard-cases.md section 5a), with the gas's enthalpy form and α's correction
+    # solved by PCG; with either alone it was 5e-7 .. 5e-6 (the issue asks 1e-6). φ: within 1.3e-5
+    # of glass's bed on one rank, 6e-5 on two (its φ ≈ φc to 1e-8), where the planned stiffness
+    # below is off by 5e-4
+    assert_at_rest_on_its_static_bed(scene, outcome, tmp_path / "glass", volume_error=1e-8, phi_error=1e-4)
 
 
 def test_glass_column_settles_at_the_planned_stiffness(tmp_path: Path, foam_env: dict) -> None:
     """The other route: the planner's softer E (1 % in φ, s/p, T at the bed's p and u') and one
-    elastic crossing time per step, with the stock PIMPLE; the time step is 100 times the glass's
-    and the bed is the static elastic bed of the stiffness used."""
+    elastic crossing time per step, with the model in each of 4 outer correctors as at glass's E
+    (with the stock PIMPLE this bed over-compacts by 1.3e-2 once the air's energy is right:
+    docs/hard-cases.md section 5a); the time step is 100 times the glass's and the bed is the
+    static elastic bed of the stiffness used."""
     text = (HARD_CASES / "glass_settling_column.toml").read_text()
     text = text.replace('effects = "all"\n', 'effects = "all"\nstiffness = "plan"\n')
-    text = text.replace("outer_correctors = 4\n", "elastic_courant = 1.0\n")
+    text = text.replace("outer_correctors = 4\n", "outer_correctors = 4\nelastic_courant = 1.0\n")
     path = tmp_path / "planned.toml"
     path.write_text(text)
     scene = load_scene(path)
     assert scene.model.material_youngs_modulus == 6.3e10 and scene.material.youngs_modulus < 1e-3 * 6.3e10
-    assert scene.numerics.outer_correctors is None
+    assert scene.numerics.outer_correctors == 4
     cell = scene.flow.height / scene.mesh.cells_across
     glass_step = cell / elastic_wave_speed(6.3e10, scene.material.rho_p)
     wave = elastic_wave_speed(scene.material.young, scene.material.rho_p)
     assert scene.numerics.delta_t == pytest.approx(cell / wave, rel=0.01)  # elastic_courant = 1
     assert scene.numerics.delta_t > 100 * glass_step
     outcome = run_hard_case(scene, tmp_path / "glass")
-    # Mass: measured 1.1e-6 here, 6e-7 in the 50 mm column, 3e-7 at half the step (dgdt, above).
-    # φ: measured 1.07e-3 with the secant particle-pressure flux (1.3e-4 with the stock tangent flux,
-    # whose pPrime jump at the jamming front cushions the arriving grains before they touch: the
-    # impact now over-compacts the bed's lower half by 1e-3 in plateaus the yield stress freezes);
-    # the kind's tolerance is 2e-3
-    assert_at_rest_on_its_static_bed(scene, outcome, tmp_path / "glass", volume_error=2e-6, phi_error=1.5e-3)
+    # Mass: measured 4e-10 (the enthalpy gas, α by PCG; 1.1e-6 with the stock PIMPLE before).
+    # φ: measured 5.3e-4 (1.07e-3 with the stock PIMPLE and the internal-energy gas, whose impact
+    # over-compacted the bed's lower half in plateaus the yield stress froze); the kind's
+    # tolerance is 2e-3
+    assert_at_rest_on_its_static_bed(scene, outcome, tmp_path / "glass", volume_error=1e-8, phi_error=1e-3)
 
 
 def test_glass_at_its_own_stiffness_stops_with_the_cause(tmp_path: Path, foam_env: dict) -> None:
@@ -138,11 +141,13 @@ def test_glass_plug_under_a_sheared_liquid(tmp_path: Path, foam_env: dict) -> No
     y = cell_centres_y(scene)
     bed = y < scene.flow.bed_top
     u = fields.U[0]
+    # The bottom half is a plug that does not move (measured: ν = ν_max in cells 2–11, ν > 0.6 ν_max
+    # in cells 0–1, speeds ≤ 2.9e-5 of the wall's); the bed's top does (0.13 of the wall's speed)
     capped = fields.nut >= scene.model.nu_max * (1 - 1e-12)
-    assert np.count_nonzero(capped[:5]) >= 4, fields.nut[:8]  # the bottom is a plug ...
-    assert np.abs(u[bed][:10]).max() < 1e-4 * wall, u[:10]  # ... that does not move
-    assert u[bed][-1] > 0.05 * wall  # the bed's top does
-    # Volume: measured 1e-11 (the α correction solved by PCG; the smoother left 2.7e-7)
+    assert np.count_nonzero(capped[:12]) >= 8 and np.all(fields.nut[:10] > 0.1 * scene.model.nu_max)
+    assert np.abs(u[bed][:10]).max() < 1e-4 * wall, u[:10]
+    assert u[bed][-1] > 0.05 * wall
+    # Volume: measured 2e-12 (the α correction solved by PCG; the smoother left 2.7e-7)
     volume = fields.alpha.sum() / static_bed(scene).sum() - 1
     assert abs(volume) < 1e-9, volume
     # The liquid's shear stress, from its velocity between the bed and the wall (the cells above the
@@ -156,3 +161,48 @@ def test_glass_plug_under_a_sheared_liquid(tmp_path: Path, foam_env: dict) -> No
     predicted = yield_depth(scene, stress)
     assert 5.0 < stress < 10.0, stress  # μ U/(gap − bed_depth) = 10 Pa if the bed's top were at rest
     assert abs(depth - predicted) <= 3 * cell, (depth, predicted)
+
+
+def fluidised_bed(
+    tmp_path: Path, inlet: float, particle_model: str, planned: bool, end_time: float
+) -> BedHistory:
+    """Debian's fluidisedBed, shortened (10 × 60 cells, Δt 2e-4 s), glass beads with all five
+    effects, at glass's E or the planner's (`[plan]` p 1 Pa … 20 kPa, 1 %), or the stock model."""
+    raw = tomllib.loads((TUTORIALS / "fluidisedBed" / "scene.toml").read_text())
+    raw["model"] = {"effects": "all", **({"stiffness": "plan"} if planned else {})}
+    raw["plan"] = {"phi": [0.0, 0.64], "shear_rate": [0.01, 100.0], "pressure": [1.0, 2e4], "tolerance": 0.01}
+    raw["flow"] = {"inlet_velocity": inlet, "particle_model": particle_model}
+    raw["mesh"] = {"cells_across": 10, "cells_along": 60}
+    raw["numerics"] = {"delta_t": 2e-4, "end_time": end_time, "write_interval": 0.1}
+    scene = scene_from_dict(raw)
+    case = tmp_path / f"{particle_model}_{inlet}"
+    run_scene(scene, case)
+    history = bed_history(case)
+    assert history.finite.all() and history.alpha_max.max() <= history.alpha_max_allowed
+    return history
+
+
+def bed_speeds(case: Path) -> np.ndarray:
+    """|U.particles| at the last written time in the bed's cells (α > 0.3)."""
+    last = time_folders(case)[-1]
+    alpha = read_internal_field(case / last / "alpha.particles")
+    speed = np.linalg.norm(read_internal_field(case / last / "U.particles"), axis=0)
+    return speed[alpha > 0.3]
+
+
+def test_fluidised_bed_of_glass_with_all_effects(tmp_path: Path, foam_env: dict) -> None:
+    """Debian's fluidisedBed with all five effects against the stock kineticTheory, fluidised
+    (0.25 m/s, at glass's own E: no cell jams) and below fluidisation (0.02 m/s, at the planned
+    stiffness: its packed bed at rest; at glass's own E its cells at φc keep moving at cm/s,
+    docs/hard-cases.md section 5a). Measured: centroid 0.314 m against the stock 0.308 m at
+    0.25 m/s after 0.2 s; 0.2308 m against 0.2375 m at 0.02 m/s after 0.5 s, our bed's median
+    speed 7e-6 m/s (the stock one still compacting at 6 mm/s)."""
+    fluidised = fluidised_bed(tmp_path, 0.25, "compliantSpheres", planned=False, end_time=0.2)
+    stock = fluidised_bed(tmp_path, 0.25, "kineticTheory", planned=False, end_time=0.2)
+    assert fluidised.centroid[-1] > 1.15 * fluidised.centroid[0]  # expanded, as the stock model's
+    assert fluidised.centroid[-1] == pytest.approx(stock.centroid[-1], rel=0.1)
+    packed = fluidised_bed(tmp_path, 0.02, "compliantSpheres", planned=True, end_time=0.5)
+    stock_packed = fluidised_bed(tmp_path, 0.02, "kineticTheory", planned=False, end_time=0.5)
+    assert packed.centroid[-1] < packed.centroid[0] and stock_packed.centroid[-1] < stock_packed.centroid[0]
+    assert packed.centroid[-1] == pytest.approx(stock_packed.centroid[-1], rel=0.05)
+    assert np.median(bed_speeds(tmp_path / "compliantSpheres_0.02")) < 0.01  # at rest

@@ -52,15 +52,16 @@ def test_outer_correctors_reach_fv_solution() -> None:
 
 
 def test_gas_energy_is_a_choice() -> None:
-    """[fluid] energy: Debian's internal-energy form by default, the enthalpy form on request (the
-    internal-energy form's phase-2 pressure work has the wrong sign in v1912), else a ValueError."""
-    from compliant_spheres.scenes.case_files import thermophysical_properties
+    """[fluid] energy: the enthalpy form by default (the internal-energy form's phase-2 pressure
+    work has the wrong sign in v1912), Debian's internal-energy form on request, else a ValueError."""
+    from compliant_spheres.scenes.case_files import fluid_properties
 
     material = {"sigma": 1e-3, "rho_p": 2500.0, "e": 0.7, "mu": 0.5, "youngs_modulus": 6.3e10}
-    assert scene_from_dict({"material": material}).fluid.energy is None  # Debian's internal energy
-    scene = scene_from_dict({"material": material, "fluid": {"energy": "sensibleEnthalpy"}})
-    air = thermophysical_properties(None, 1.84e-5, 1007.0, 28.9, scene.fluid.energy)
-    assert air["thermoType"]["energy"] == "sensibleEnthalpy"
+    default = scene_from_dict({"material": material})
+    assert default.fluid.energy is None
+    assert fluid_properties(default)["thermoType"]["energy"] == "sensibleEnthalpy"
+    scene = scene_from_dict({"material": material, "fluid": {"energy": "sensibleInternalEnergy"}})
+    assert fluid_properties(scene)["thermoType"]["energy"] == "sensibleInternalEnergy"
     assert scene_from_dict(tomllib.loads(scene_to_toml(scene))) == scene
     with pytest.raises(ValueError, match=r"fluid.energy = 'enthalpy' is out of range; admissible: "):
         scene_from_dict({"material": material, "fluid": {"energy": "enthalpy"}})

@@ -35,10 +35,10 @@ class Fluid:
     molecular_weight: float = 28.9  # kg/kmol (the gas's; a liquid's does not enter its density)
     # The density of a liquid at the cases' 1e5 Pa and 300 K, kg/m³; None: the perfect gas above
     density: float | None = None
-    # The fluid's energy variable. twoPhaseEulerFoam v1912 writes phase 2's pressure work in the
-    # internal-energy form with p ∂α1/∂t for p ∂α2/∂t (EEqns.H, E2Eqn): the air heats by 20–30 K
-    # where α changes fast (docs/hard-cases.md section 5a). "sensibleEnthalpy" avoids it; None is
-    # Debian's examples' "sensibleInternalEnergy", which every result here was measured with.
+    # The fluid's energy variable; None: "sensibleEnthalpy". twoPhaseEulerFoam v1912 writes phase
+    # 2's pressure work in the internal-energy form with p ∂α1/∂t for p ∂α2/∂t (EEqns.H, E2Eqn):
+    # with Debian's examples' "sensibleInternalEnergy" the air heats by 20–30 K where α changes fast
+    # (docs/hard-cases.md section 5a); the enthalpy form's −α2 ∂p/∂t is right.
     energy: str | None = None
 
     @property
@@ -94,7 +94,7 @@ class Parallel:
 
 
 STIFFNESS_CHOICES = ("material", "plan", "planned")
-GAS_ENERGIES = ("sensibleInternalEnergy", "sensibleEnthalpy")
+GAS_ENERGIES = ("sensibleEnthalpy", "sensibleInternalEnergy")  # the first is the default
 PRESSURE_FLUXES = ("tangent", "secant")
 
 
