@@ -8,7 +8,7 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from compliant_spheres.scenes import load_scene, scene_from_dict
+from compliant_spheres.scenes import load_scene, scene_from_dict, scene_kind
 from compliant_spheres.scenes.scene_file import scene_to_toml
 
 
@@ -65,6 +65,22 @@ def test_gas_energy_is_a_choice() -> None:
     assert scene_from_dict(tomllib.loads(scene_to_toml(scene))) == scene
     with pytest.raises(ValueError, match=r"fluid.energy = 'enthalpy' is out of range; admissible: "):
         scene_from_dict({"material": material, "fluid": {"energy": "enthalpy"}})
+
+
+def test_homogeneous_shear_keeps_the_internal_energy_gas(tmp_path: Path) -> None:
+    """homogeneousShear, where α never changes, writes Debian's internal-energy gas unless the scene
+    names a form (it keeps the cells closer to the reference); the other kinds the enthalpy form."""
+    material = {"sigma": 1e-3, "rho_p": 2500.0, "e": 0.7, "mu": 0.5, "kn": 1.0}
+    for energy, written in ((None, "sensibleInternalEnergy"), ("sensibleEnthalpy", "sensibleEnthalpy")):
+        fluid = {} if energy is None else {"energy": energy}
+        scene = scene_from_dict({"scene": {"kind": "homogeneousShear"}, "material": material, "fluid": fluid})
+        case = tmp_path / str(energy)
+        scene_kind(scene.kind).write_case(scene, case)
+        assert f"energy {written};" in (case / "constant" / "thermophysicalProperties.air").read_text()
+    column = scene_from_dict({"scene": {"kind": "settlingColumn"}, "material": material})
+    scene_kind(column.kind).write_case(column, tmp_path / "column")
+    text = (tmp_path / "column" / "constant" / "thermophysicalProperties.air").read_text()
+    assert "energy sensibleEnthalpy;" in text
 
 
 def test_a_liquid_is_a_choice(tmp_path: Path) -> None:

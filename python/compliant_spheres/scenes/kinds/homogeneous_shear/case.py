@@ -8,7 +8,7 @@ reference there.
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 from pathlib import Path
 from typing import TYPE_CHECKING
 
@@ -67,4 +67,14 @@ def write_case(scene: Scene, case: Path) -> None:
     write_field(case, f"alpha.{scene.fluid.phase}", "scalar", dimensions(), uniform(1 - phi), zero_gradient)
     column.write_temperatures(case, PATCHES, scene.fluid.phase)
     column.write_pressure_and_model_fields(case, PATCHES)
-    write_common(scene, case, gravity=(0.0, 0.0, 0.0))
+    write_common(with_internal_energy_gas(scene), case, gravity=(0.0, 0.0, 0.0))
+
+
+def with_internal_energy_gas(scene: Scene) -> Scene:
+    """The scene with Debian's internal-energy gas unless it names a form. α never changes here, so
+    v1912's sign error in that form's pressure work (p ∂α1/∂t) is zero, and the cells stay closer
+    to the reference: measured 2026-12-17, T within 7.3e-11 against 1.4e-10 with the enthalpy
+    form (hard case restitution_0.1; the tutorial 7.1e-11 against 9.8e-11)."""
+    if scene.fluid.energy is not None:
+        return scene
+    return replace(scene, fluid=replace(scene.fluid, energy="sensibleInternalEnergy"))

@@ -13,7 +13,9 @@ directly: the volume is fixed, so a stiff bed's pressure is set by how far the f
 not by its weight (glass at its own E sits at 1e5 Pa for a weight of 145 Pa: no plug). With
 `bed_depth` < gap the bed's top is free, under a layer of fluid that the wall shears (a liquid,
 [fluid] density and mu, to carry a shear stress worth the grains' weight): the bed's pressure is
-its buoyant weight whatever its stiffness, and the fluid's stress μ U/(H − bed_depth) shears it.
+meant to be its buoyant weight whatever its stiffness (at glass's E the δφ ~ 1e-7 the solver leaves
+makes it kPa instead: docs/hard-cases.md section 5a), and the fluid's stress μ U/(H − bed_depth)
+shears it.
 """
 
 from __future__ import annotations
