@@ -18,6 +18,7 @@ import tempfile
 from dataclasses import replace
 from pathlib import Path
 
+from solver_log import execution_times
 from tqdm import tqdm
 
 from compliant_spheres.harness.check import check_case
@@ -38,9 +39,7 @@ def variant(outer: int, ranks: int) -> Scene:
 
 def cpu_seconds(case: Path) -> float:
     """The solver's last ExecutionTime (CPU of rank 0)."""
-    lines = (case / "log.twoPhaseEulerFoam").read_text().splitlines()
-    last = [line for line in lines if line.startswith("ExecutionTime")][-1]
-    return float(last.split()[2])
+    return float(execution_times(case / "log.twoPhaseEulerFoam")[-1])
 
 
 def row(outer: int, ranks: int, case: Path) -> str:

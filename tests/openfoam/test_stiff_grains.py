@@ -15,7 +15,7 @@ from compliant_spheres.harness.check import check_case
 from compliant_spheres.harness.hard_cases import HardCaseOutcome, run_hard_case
 from compliant_spheres.harness.pipeline import run_scene
 from compliant_spheres.model.stiffness import elastic_wave_speed
-from compliant_spheres.openfoam.read import read_internal_field, time_folders
+from compliant_spheres.openfoam.read import read_fields, time_folders
 from compliant_spheres.openfoam.run import RunError
 from compliant_spheres.scenes import load_scene, scene_from_dict
 from compliant_spheres.scenes.kinds.fluidised_bed.history import BedHistory, bed_history
@@ -184,10 +184,8 @@ def fluidised_bed(
 
 def bed_speeds(case: Path) -> np.ndarray:
     """|U.particles| at the last written time in the bed's cells (α > 0.3)."""
-    last = time_folders(case)[-1]
-    alpha = read_internal_field(case / last / "alpha.particles")
-    speed = np.linalg.norm(read_internal_field(case / last / "U.particles"), axis=0)
-    return speed[alpha > 0.3]
+    fields = read_fields(case)
+    return np.linalg.norm(fields.U, axis=0)[fields.alpha > 0.3]
 
 
 def test_fluidised_bed_of_glass_with_all_effects(tmp_path: Path, foam_env: dict) -> None:

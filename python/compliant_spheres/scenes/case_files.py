@@ -96,23 +96,14 @@ LIQUID_GAS_CONSTANT = 3000.0
 
 
 def thermophysical_properties(
-    density: float | None,
+    equation_of_state: tuple[str, dict[str, float]],
     viscosity: float,
     heat_capacity: float,
     molecular_weight: float = 100.0,
     energy: str = "sensibleInternalEnergy",
-    liquid_at: tuple[float, float] | None = None,
 ) -> dict[str, Any]:
-    """A phase of constant density (rhoConst), or, with density None, a perfect gas; with
-    `liquid_at` = (p, T), a liquid of `density` at that p and T (perfectFluid)."""
-    if liquid_at is not None:
-        pressure, temperature = liquid_at
-        rho0 = density - pressure / (LIQUID_GAS_CONSTANT * temperature)  # ρ = ρ0 + p/(R T)
-        equation, coefficients = "perfectFluid", {"R": LIQUID_GAS_CONSTANT, "rho0": rho0}
-    elif density is not None:
-        equation, coefficients = "rhoConst", {"rho": density}
-    else:
-        equation, coefficients = "perfectGas", {}
+    """A phase with the given equation of state (name, coefficients), constant transport and Cp."""
+    equation, coefficients = equation_of_state
     return {
         "thermoType": {
             "type": "heRhoThermo",
@@ -132,16 +123,24 @@ def thermophysical_properties(
     }
 
 
+def fluid_equation_of_state(density: float | None) -> tuple[str, dict[str, float]]:
+    """The perfect gas, or (density given) a liquid of that density at GAS_PRESSURE and
+    GAS_TEMPERATURE: perfectFluid's ρ = ρ0 + p/(R T) solved for ρ0."""
+    if density is None:
+        return "perfectGas", {}
+    rho0 = density - GAS_PRESSURE / (LIQUID_GAS_CONSTANT * GAS_TEMPERATURE)
+    return "perfectFluid", {"R": LIQUID_GAS_CONSTANT, "rho0": rho0}
+
+
 def fluid_properties(scene: Scene) -> dict[str, Any]:
     """constant/thermophysicalProperties.<fluid>: the scene's gas or liquid, at 1e5 Pa and 300 K."""
     fluid = scene.fluid
     return thermophysical_properties(
-        fluid.density,
+        fluid_equation_of_state(fluid.density),
         fluid.viscosity,
         fluid.heat_capacity,
         fluid.molecular_weight,
         fluid.energy or GAS_ENERGIES[0],
-        liquid_at=None if fluid.density is None else (GAS_PRESSURE, GAS_TEMPERATURE),
     )
 
 
@@ -295,7 +294,7 @@ def write_common(
     write_dictionary(constant / "phaseProperties", phase_properties(scene))
     write_dictionary(
         constant / "thermophysicalProperties.particles",
-        thermophysical_properties(scene.material.rho_p, 0.0, 6000.0),
+        thermophysical_properties(("rhoConst", {"rho": scene.material.rho_p}), 0.0, 6000.0),
     )
     fluid = scene.fluid.phase
     write_dictionary(constant / f"thermophysicalProperties.{fluid}", fluid_properties(scene))
