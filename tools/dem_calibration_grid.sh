@@ -2,7 +2,9 @@
 # The DEM points of issue 17's calibration (docs/dem.md "Calibration"): six (e, mu) pairs,
 # reduced settings (N = 1000, 3 + 12 units of strain, 6 blocks of 2), one point at a time,
 # serial lmp under nice.  Each pair's points go to results/dem-cal/e<e>_mu<mu>/ (resumable).
-# Usage: tools/dem_calibration_grid.sh [phase ...]   (phases: 1 2 3 4; default all)
+# Phase 5 runs the two validation pairs (e, mu) = (0.8, 0.2), (0.8, 0.4), chosen before any of
+# their points was run and never fitted (docs/dem.md "Validation on new pairs").
+# Usage: tools/dem_calibration_grid.sh [phase ...]   (phases: 1 2 3 4 5; default 1-4)
 set -e
 cd "$(dirname "$0")/.."
 cs=".venv/bin/compliant-spheres"
@@ -12,7 +14,19 @@ grid() {  # e mu kappas phis [extra]
     nice -n 10 $cs dem-compare --e "$1" --mu "$2" --kappa "$3" --phi "$4" $reduced $5 \
         --out "results/dem-cal/e$1_mu$2" > /dev/null || true
 }
+validation_pairs="0.8,0.2 0.8,0.4"
 for phase in ${*:-1 2 3 4}; do
+    if [ "$phase" = 5 ]; then
+        for pair in $validation_pairs; do
+            e=${pair%,*}; mu=${pair#*,}
+            grid "$e" "$mu" 1e4 0.50,0.54,0.56,0.58,0.60,0.62
+            grid "$e" "$mu" 1e3 0.50,0.56,0.60,0.62
+            grid "$e" "$mu" 1e5 0.50,0.56,0.60,0.62
+        done
+        grid 0.8 0.2 1e6 0.58 "--particles 500"
+        grid 0.8 0.4 1e6 0.60 "--particles 500"
+        continue
+    fi
     for pair in $pairs; do
         e=${pair%,*}; mu=${pair#*,}
         case $phase in

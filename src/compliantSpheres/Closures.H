@@ -2,8 +2,9 @@
     Closures
         The selected closure of each family (the tables in closures/ and
         CriticalVolumeFraction.H): the radial distribution at contact, the
-        effective restitution, the correlation length and the critical
-        volume fraction, and the constants of the parametrised ones.
+        effective restitution, the correlation length, the critical
+        volume fraction and the contact-network stress ratio, and the
+        constants of the parametrised ones.
         Default-constructed, each is its table's first row (MODEL.md's
         closures, the literature's constants); select() starts from a
         preset (closures/Presets.H; empty: the first) and overrides each
@@ -17,6 +18,7 @@
 #include "closures/ClosureConstants.H"
 #include "closures/CorrelationLength.H"
 #include "closures/EffectiveRestitution.H"
+#include "closures/NetworkStressRatio.H"
 #include "closures/Presets.H"
 #include "closures/RadialDistribution.H"
 #include "CriticalVolumeFraction.H"
@@ -33,6 +35,7 @@ struct Closures
     const EffectiveRestitutionClosure* restitution = &effectiveRestitutions[0];
     const CorrelationLengthClosure* correlation = &correlationLengths[0];
     const CriticalVolumeFractionClosure* critical = &criticalVolumeFractions[0];
+    const NetworkStressRatioClosure* network = &networkStressRatios[0];
     ClosureConstants constants;
 
     //- By name: the preset's closures and constants (empty: the first
@@ -43,7 +46,8 @@ struct Closures
         const std::string& restitutionName,
         const std::string& correlationName = "",
         const std::string& criticalName = "",
-        const std::string& presetName = ""
+        const std::string& presetName = "",
+        const std::string& networkName = ""
     )
     {
         const Preset& preset =
@@ -70,6 +74,11 @@ struct Closures
         (
             criticalVolumeFractions, criticalVolumeFractionKeyword,
             criticalName.empty() ? preset.critical : criticalName
+        );
+        closures.network = &selectClosure
+        (
+            networkStressRatios, networkStressRatioKeyword,
+            networkName.empty() ? preset.network : networkName
         );
         closures.constants = preset.constants;
         return closures;
@@ -98,6 +107,7 @@ struct Closures
             critical && critical->phic,
             criticalVolumeFractionKeyword, criticalVolumeFractions
         );
+        require(network != nullptr, networkStressRatioKeyword, networkStressRatios);
         constants.check();
     }
 

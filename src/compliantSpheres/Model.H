@@ -117,6 +117,19 @@ class Model
             return frictionlessCriticalVolumeFraction;          // phic(0)
         }
 
+        //- mu_el of the network stress ratio (mu = 0 with friction off);
+        //  NaN for the kinetic eta of MODEL.md
+        static double networkRatioOf
+        (
+            const Material& m,
+            const Effects& effects,
+            const Closures& closures
+        )
+        {
+            if (!closures.network->ratio) return std::numeric_limits<double>::quiet_NaN();
+            return closures.network->ratio(effects.friction ? m.mu : 0, closures.constants);
+        }
+
         static double youngsModulusOf(const Material& m)
         {
             if (!m.hasStiffness()) return std::numeric_limits<double>::quiet_NaN();
@@ -155,7 +168,11 @@ public:
         contactDuration_
         (
             effects.compliance
-          ? compliantSpheres::contactDuration(material.sigma, material.rhoP, youngsModulus_)  // eq. 38
+          ? compliantSpheres::contactDuration                 // eq. 38
+            (
+                material.sigma, material.rhoP, youngsModulus_,
+                closures.constants.contactDurationDivisor
+            )
           : 0
         ),
         temperatureCoefficient_
@@ -179,7 +196,8 @@ public:
         stress_
         (
             material.rhoP, material.sigma, epsilon_, pairCorrection_, phic_,
-            contactDuration_, youngsModulus_, effects.contactNetwork
+            contactDuration_, youngsModulus_, effects.contactNetwork,
+            networkRatioOf(material, effects, closures)
         )
     {}
 
@@ -339,7 +357,7 @@ public:
                 }
             }
             result.L = lengthRatio*sigma;
-            result.ratio = stress_.stressRatio*fluctuationRatio;   // s/p = eta, every regime
+            result.ratio = stress_.stressRatio*fluctuationRatio;   // s/p = eta (kinetic network)
 
             // Stresses (MODEL.md "Stresses and dissipation")
             Stresses stresses;
@@ -350,6 +368,11 @@ public:
                 (
                     stress_, phi, shearRate, x, fluctuationRatio
                 );
+                if (!stress_.kineticNetwork && stresses.p > 0)
+                {
+                    // (eta p_coll + mu_el p_el)/p: the network's own ratio
+                    result.ratio = stresses.s/stresses.p;
+                }
             }
             else
             {

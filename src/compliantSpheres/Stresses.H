@@ -11,7 +11,9 @@
             s = (J/15) rhoP phi sigma^2 u' f
           jammed (eqs. 44-46, compliance on)
             p = rhoP phic (1+eps)(sqrt(pi)/12) sigma x/tauc + p_el
-            s = (J/15) rhoP phic sigma^2 u'/tauc + c_eta r p_el
+            s = (J/15) rhoP phic sigma^2 u'/tauc + c_eta r p_el   (kinetic)
+              or ... + mu_el p_el with a network stress ratio mu_el
+              (closures/NetworkStressRatio.H)
             p_el = (pi/8) E (phi - phic) with contactNetwork, else 0
             c_eta = 4J/(5 sqrt(pi)(1+eps)), r = sigma u'/x  (eq. 46, [choice] 1+eps)
           dissipation rate (MODEL.md "Stresses and dissipation")
@@ -24,6 +26,7 @@
 
 #include "Constants.H"
 
+#include <cmath>
 #include <limits>
 
 namespace compliantSpheres
@@ -47,6 +50,8 @@ struct StressCoefficients
     double jammedShear;          // (J/15) rhoP phic sigma^2/tauc
     double jammedViscosity;      // (J/15) phic sigma^2/tauc
     double jammedFrequency;      // 1/tauc
+    bool kineticNetwork;         // s_el = c_eta r p_el (MODEL.md), else mu_el p_el
+    double networkRatio;         // mu_el (NaN when kinetic)
 
     StressCoefficients
     (
@@ -57,7 +62,8 @@ struct StressCoefficients
         double phic_,
         double contactDuration_,
         double youngsModulus,
-        bool contactNetwork
+        bool contactNetwork,
+        double networkRatio_ = std::numeric_limits<double>::quiet_NaN()
     )
     :
         rhoP(rhoP_),
@@ -74,7 +80,9 @@ struct StressCoefficients
         jammedPressure(0),
         jammedShear(0),
         jammedViscosity(0),
-        jammedFrequency(0)
+        jammedFrequency(0),
+        kineticNetwork(std::isnan(networkRatio_)),
+        networkRatio(networkRatio_)
     {
         if (contactDuration > 0)
         {
@@ -151,18 +159,22 @@ inline Stresses jammedStresses
 
     Stresses stresses;
     stresses.p = c.jammedPressure*fluctuationVelocity + elasticPressure;  // eq. 44
+    const double networkRatio =
+        c.kineticNetwork ? c.stressRatio*fluctuationRatio : c.networkRatio;
     stresses.s =
-        c.jammedShear*shearRate
-      + c.stressRatio*fluctuationRatio*elasticPressure;               // eqs. 45-46
+        c.jammedShear*shearRate + networkRatio*elasticPressure;      // eqs. 45-46
     stresses.collisionFrequency = c.jammedFrequency;                  // 1/tauc
     stresses.pPrime = c.elasticModulus;
 
+    // s_el/(rhoP phi u'): c_eta (sigma/x) p_el/(rhoP phi) (kinetic), or
+    // mu_el p_el/(rhoP phi u'); +inf where its rate vanishes
     double yieldViscosity = 0;
     if (elasticPressure > 0)
     {
+        const double rate = c.kineticNetwork ? fluctuationVelocity : shearRate;
         yieldViscosity =
-            fluctuationVelocity > 0
-          ? c.stressRatio*c.sigma/fluctuationVelocity
+            rate > 0
+          ? (c.kineticNetwork ? c.stressRatio*c.sigma : c.networkRatio)/rate
            *elasticPressure/(c.rhoP*phi)
           : std::numeric_limits<double>::infinity();
     }

@@ -847,6 +847,28 @@ void testErrors()
     expectError("radialDistribution", [&]{ Closures::select("Carnahan", ""); });
     expectError("effectiveRestitution", [&]{ Closures::select("", "Walton"); });
     expectError("radialDistribution", [&]{ Closures none; none.radial = nullptr; none.check(); });
+    expectError("networkStressRatio", [&]{ Closures::select("", "", "", "", "", "Coulomb"); });
+    expectError("networkStressRatio", [&]{ Closures none; none.network = nullptr; none.check(); });
+    expectError("contactDurationDivisor", [&]{
+        Closures closures; closures.constants.contactDurationDivisor = 0; closures.check(); });
+    {
+        // The exponential network stress ratio: s - s_kinetic = (mu_el - eta) p_el
+        // above phic, p unchanged, s/p = s/p of the outputs (docs/model-notes.md)
+        const Closures kinetic = Closures::select("", "", "", "", "calibrated", "kinetic");
+        const Closures network = Closures::select("", "", "", "", "calibrated");
+        const Model a(good, all, kinetic), b(good, all, network);
+        const double phi = a.criticalVolumeFraction() + 0.02;
+        const Result ra = a.evaluate(phi, 50.0), rb = b.evaluate(phi, 50.0);
+        const double muEl = networkStressRatioClosures::exponential(good.mu, network.constants);
+        const double elastic = constants::pi/8*a.youngsModulus()*(phi - a.criticalVolumeFraction());
+        check
+        (
+            rb.p == ra.p
+         && std::fabs(rb.s - (ra.s + (muEl - ra.ratio)*elastic)) <= 1e-12*rb.s
+         && rb.ratio == rb.s/rb.p && std::string(network.network->name) == "exponential",
+            "exponential network stress ratio: s = s_kinetic + (mu_el - eta) p_el"
+        );
+    }
     expectError("epsilon", [&]{ checkEffectiveRestitution(-1.2, 0.05, 3, 1); });
     expectError("maxIterations", [&]{ SolveControls::iterations(2.5); });
     expectError("maxIterations", [&]{ SolveControls::iterations(0); });

@@ -28,6 +28,7 @@ from test_cross_cpp_python import COLUMNS
 from compliant_spheres import stress_matrix as matrix
 from compliant_spheres.model import (
     CORRELATION_MODELS,
+    NETWORK_MODELS,
     PHIC_MODELS,
     PRESET_NAMES,
     RADIAL_MODELS,
@@ -57,7 +58,9 @@ def test_matrix_covers_the_issue(python_summary: matrix.MatrixSummary) -> None:
     pairs = {names[:2] for names in matrix.CLOSURES}
     assert pairs >= set(itertools.product(RADIAL_MODELS, RESTITUTION_MODELS))  # every pair
     for column, table in zip(
-        matrix.CLOSURE_COLUMNS[2:], (CORRELATION_MODELS, PHIC_MODELS, PRESET_NAMES), strict=True
+        matrix.CLOSURE_COLUMNS[2:],
+        (CORRELATION_MODELS, PHIC_MODELS, PRESET_NAMES, NETWORK_MODELS),
+        strict=True,
     ):
         named = {names[matrix.CLOSURE_COLUMNS.index(column)] for names in matrix.CLOSURES}
         assert named >= set(table[1:]), column  # every other row of the other families

@@ -458,11 +458,17 @@ def test_couette_with_calibrated_closures_matches_the_reference(
         f"correlationLength {preset.correlation}, criticalVolumeFraction {preset.critical}" in solver.stdout
     )
     assert f"radialDistribution {preset.radial}, effectiveRestitution {preset.restitution}" in solver.stdout
+    assert f"networkStressRatio {preset.network}" in solver.stdout
     material = Material(sigma=SIGMA, rho_p=RHO_P, e=RESTITUTION, mu=FRICTION, kn=STIFFNESS)
     expected = CompliantSpheres(material, "all", Closures.of_preset("calibrated")).evaluate(phi, SHEAR_RATE)
     default = CompliantSpheres(material, "all").evaluate(phi, SHEAR_RATE)
     assert abs(float(expected.p) / float(default.p) - 1) > 0.1  # the preset changes the answer
     written = latest_time(case)
-    for name, value in (("Theta.particles", expected.T), ("pParticle.particles", expected.p)):
+    checks = (
+        ("Theta.particles", expected.T),
+        ("pParticle.particles", expected.p),
+        ("nut.particles", expected.nu),  # jammed: the network's own stress ratio μ_el p_el
+    )
+    for name, value in checks:
         for cell, got in enumerate(read_internal_field(written / name, CELLS)):
             assert got == pytest.approx(float(value), rel=RELATIVE_TOLERANCE), (name, cell, got, value)

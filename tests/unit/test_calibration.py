@@ -46,13 +46,16 @@ def synthetic_points(constants: ClosureConstants) -> list[cal.DemPoint]:
 
 
 def test_fit_recovers_known_constants() -> None:
-    """From FREE_CONSTANTS' starting values, the five constants come back to 1e-6 relative."""
+    """From FREE_CONSTANTS' starting values, the preset's free constants come back to 1e-6 relative."""
     truth = ClosureConstants(
         radial_dense=0.8,
         correlation_coefficient=1.1,
         correlation_onset=0.38,
         phic_rough=0.56,
         phic_friction=0.3,
+        network_ratio_smooth=0.2,
+        network_ratio_rough=0.45,
+        contact_duration_divisor=4.0,
     )
     fit = cal.fit_constants(synthetic_points(truth), "calibrated")
     for name in PRESETS["calibrated"].free:
@@ -114,3 +117,16 @@ def test_bad_input_is_exit_2_naming_it(tmp_path: Path) -> None:
         done = calibrate(*(str(tmp_path / a) if a == "calibrate-missing" else a for a in arguments))
         assert done.returncode == 2 and message in done.stderr, (arguments, done.stderr)
     assert calibrate("--help").returncode == 0
+
+
+def test_cross_validation_leaves_each_pair_out() -> None:
+    """Model-made points, one pair's p* doubled: left out, that pair is scored against the clean fit."""
+    points = synthetic_points(PRESETS["calibrated"].constants)
+    doubled = [
+        dataclasses.replace(p, p_star=2 * p.p_star) if (p.e, p.mu) == (0.9, 0.5) else p for p in points
+    ]
+    scores = cal.cross_validate(doubled, "calibrated", ("radial_dense", "network_ratio_rough"))
+    assert [(s.e, s.mu) for s in scores] == [(e, mu) for e in (0.7, 0.9) for mu in (0.1, 0.3, 0.5)]
+    assert all(s.in_range == 12 for s in scores)
+    assert scores[-1].met == 0  # fitted on the five clean pairs: p* is half the 'DEM' everywhere
+    assert np.allclose(scores[-1].residuals.reshape(-1, 3)[:, 0], -np.log(2), atol=1e-6)

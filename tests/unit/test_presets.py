@@ -23,6 +23,8 @@ import pytest
 from compliant_spheres.model import (
     CORRELATION_LENGTHS,
     CORRELATION_MODELS,
+    NETWORK_MODELS,
+    NETWORK_STRESS_RATIOS,
     PHIC_CLOSURES,
     PHIC_MODELS,
     PRESET_NAMES,
@@ -33,6 +35,7 @@ from compliant_spheres.model import (
     dimensionless_model,
 )
 from compliant_spheres.model.critical_volume_fraction import critical_volume_fraction
+from compliant_spheres.model.network_stress_ratio import network_stress_ratio
 from compliant_spheres.model.radial_distribution import RADIAL_DISTRIBUTIONS, radial_distribution
 from compliant_spheres.scenes import scene_from_dict
 from compliant_spheres.scenes.case_files import model_coefficients
@@ -53,12 +56,14 @@ def test_new_tables_and_presets_are_the_same_in_both_languages(project_root: Pat
     core = project_root / "src" / "compliantSpheres"
     assert cpp_names(core / "closures" / "CorrelationLength.H") == list(CORRELATION_MODELS)
     assert cpp_names(core / "CriticalVolumeFraction.H") == list(PHIC_MODELS)
+    assert cpp_names(core / "closures" / "NetworkStressRatio.H") == list(NETWORK_MODELS)
     presets = (core / "closures" / "Presets.H").read_text()
-    rows = re.findall(r'\{\s*"(\w+)", "(\w+)", "(\w+)",\s*"(\w+)",\s*"(\w+)"', presets)
+    rows = re.findall(r'\{\s*"(\w+)", "(\w+)", "(\w+)",\s*"(\w+)",\s*"(\w+)",\s*"(\w+)"', presets)
     assert [row[0] for row in rows] == list(PRESET_NAMES)
     for name, *closures in rows:
         preset = PRESETS[name]
-        assert closures == [preset.radial, preset.restitution, preset.correlation, preset.critical]
+        families = [preset.radial, preset.restitution, preset.correlation, preset.critical, preset.network]
+        assert closures == families
     body = presets[presets.index("calibrated()") :]
     for field in dataclasses.fields(ClosureConstants):
         camel = re.sub(r"_(\w)", lambda m: m.group(1).upper(), field.name)
@@ -67,7 +72,11 @@ def test_new_tables_and_presets_are_the_same_in_both_languages(project_root: Pat
             numbers = [float(number) for number in found.group(1).split("/")]  # a number or a ratio
             value = numbers[0] / numbers[1] if len(numbers) == 2 else numbers[0]
             assert value == getattr(CALIBRATED, field.name), field.name
-    assert all(closure.source for closure in [*CORRELATION_LENGTHS.values(), *PHIC_CLOSURES.values()])
+    tables = [*CORRELATION_LENGTHS.values(), *PHIC_CLOSURES.values(), *NETWORK_STRESS_RATIOS.values()]
+    assert all(closure.source for closure in tables)
+    assert len(re.findall(r"constants\.\w+ = ", body[: body.index("return")])) == len(
+        PRESETS["calibrated"].free
+    )
 
 
 def test_default_preset_is_model_md() -> None:
@@ -75,6 +84,7 @@ def test_default_preset_is_model_md() -> None:
     assert Closures.of_preset() == Closures.of_preset("default") == Closures()
     assert Closures().constants == ClosureConstants()
     assert (Closures().correlation, Closures().critical) == ("BerziVescovi2015", "ChialvoSunSundaresan2012")
+    assert Closures().network == "kinetic" and ClosureConstants().contact_duration_divisor == 5.0
     out = dimensionless_model(1e3, 0.7, 0.5, closures=Closures.of_preset("default")).evaluate(0.58, 1.0)
     assert (float(out.p), float(out.s), float(out.T)) == pytest.approx((10.684, 5.1516, 0.39376), rel=5e-5)
 
@@ -131,6 +141,46 @@ def test_exponential_phic_known_values() -> None:
     assert critical_volume_fraction(0.5) == 0.587  # the default row: MODEL.md's table
 
 
+def test_exponential_network_ratio_known_values() -> None:
+    """μ_el(0) = μ0, μ_el(μφ) = μ∞ + (μ0 − μ∞)/e, μ_el(∞) = μ∞; friction off reads μ = 0; kinetic: None."""
+    k = ClosureConstants(network_ratio_smooth=0.2, network_ratio_rough=0.45, phic_friction=0.3)
+    assert network_stress_ratio(0.0, True, "exponential", k) == 0.2
+    assert network_stress_ratio(0.3, True, "exponential", k) == pytest.approx(0.45 - 0.25 / math.e, rel=1e-15)
+    assert network_stress_ratio(60.0, True, "exponential", k) == pytest.approx(0.45, abs=1e-15)
+    assert network_stress_ratio(0.5, False, "exponential", k) == 0.2
+    assert network_stress_ratio(0.5, True, "kinetic", k) is None
+
+
+def test_exponential_network_carries_its_own_ratio_above_phic() -> None:
+    """s = s_kinetic + (μ_el − η) p_el above φc, continuous at φc, s/p → μ_el as κ* → ∞; p unchanged."""
+    kinetic = Closures.of_preset("calibrated", network="kinetic")
+    network = Closures.of_preset("calibrated")
+    mu_el = network_stress_ratio(0.3, True, "exponential", CALIBRATED)
+    for kappa in (1e3, 1e5, 1e9):
+        old = dimensionless_model(kappa, 0.8, 0.3, closures=kinetic)
+        new = dimensionless_model(kappa, 0.8, 0.3, closures=network)
+        phic = new.phic
+        phi = np.array([0.5, phic - 1e-9, phic, 0.62, 0.63])
+        a, b = old.evaluate(phi, 1.0), new.evaluate(phi, 1.0)
+        elastic = kappa * np.maximum(phi - phic, 0.0) / 2  # p_el* = κ*(φ − φc)/2 (MODEL.md)
+        np.testing.assert_array_equal(b.p, a.p)
+        np.testing.assert_allclose(b.s, a.s + (mu_el - a.ratio) * elastic, rtol=1e-13)
+        np.testing.assert_allclose(b.ratio, b.s / b.p, rtol=1e-15)
+        assert b.s[2] == pytest.approx(b.s[1], rel=1e-6)  # continuous at φc (p_el = 0 there)
+    assert float(b.ratio[-1]) == pytest.approx(mu_el, rel=1e-3)  # κ* = 1e9: the network's ratio
+
+
+def test_contact_duration_divisor() -> None:
+    """τc = (σ/d)(ρp/E)^½: d = 5 is MODEL.md's eq. 38; the calibrated preset's d, its own."""
+    material = dimensionless_model(1e4, 0.7, 0.5).material
+    tau = dimensionless_model(1e4, 0.7, 0.5).contact_duration
+    assert tau == pytest.approx(0.2 * math.sqrt(material.rho_p / material.young), rel=1e-15)
+    fitted = dimensionless_model(1e4, 0.7, 0.5, closures=Closures.of_preset("calibrated")).contact_duration
+    assert fitted == pytest.approx(tau * 5.0 / CALIBRATED.contact_duration_divisor, rel=1e-15)
+    with pytest.raises(ValueError, match=r"contact_duration_divisor = 0 is out of range"):
+        ClosureConstants(contact_duration_divisor=0)
+
+
 def test_chialvo_sundaresan_constant() -> None:
     """c of the dense term is a constant: c = 1.2 at φ = 0.5, φc = 0.6 gives 6 + 1.2·0.25/0.1^{3/2}."""
     value = radial_distribution(0.5, 0.6, "ChialvoSundaresan2013", ClosureConstants(radial_dense=1.2))
@@ -161,6 +211,10 @@ def test_bad_names_and_constants_are_named_errors() -> None:
         Closures(correlation="Jenkins")
     with pytest.raises(ValueError, match=r"critical = 'x' is out of range"):
         Closures(critical="x")
+    with pytest.raises(
+        ValueError, match=r"network = 'x' is out of range; admissible: kinetic or exponential"
+    ):
+        Closures(network="x")
     with pytest.raises(ValueError, match=r"radial_dense = -1 is out of range; admissible: radial_dense >= 0"):
         ClosureConstants(radial_dense=-1)
     with pytest.raises(ValueError, match=r"phic_rough = 0.7 is out of range"):
@@ -189,7 +243,9 @@ def test_scene_model_table_selects_the_preset() -> None:
         preset.correlation,
         preset.critical,
     )
+    assert coeffs["networkStressRatio"] == preset.network
     plain = model_coefficients(scene_from_dict(SCENE))
+    assert "networkStressRatio" not in plain
     assert "closures" not in plain and plain["radialDistribution"] == "seed"  # old cases unchanged
     with pytest.raises(
         ValueError, match=r"model.closures = 'fitted' is out of range; admissible: default or"

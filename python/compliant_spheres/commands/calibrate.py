@@ -25,6 +25,15 @@ def register(commands: argparse._SubParsersAction) -> None:
     parser.add_argument("--hold-out", default="", help="held-out (e, mu) pairs, e.g. 0.7:0.3,0.9:0.5")
     parser.add_argument("--hold-out-phi", type=floats, default=[], help="held-out phi values, e.g. 0.56")
     parser.add_argument("--free", default="", help="comma-separated constants to fit (default: the preset's)")
+    parser.add_argument(
+        "--radial", default="", help="replace the preset's radial distribution (a structure to try)"
+    )
+    parser.add_argument("--network", default="", help="replace the preset's network stress ratio (likewise)")
+    parser.add_argument(
+        "--cross-validate",
+        action="store_true",
+        help="also leave each fitted (e, mu) pair out in turn, fit the rest and score it",
+    )
     parser.add_argument("--write-points", type=Path, help="also store the points as a CSV (small form)")
     parser.add_argument("--json", type=Path, help="write the fit and the tables as JSON")
     parser.add_argument("--figures", type=Path, help="write Figs 5-7 per (e, mu): default, fitted, DEM")
@@ -35,11 +44,13 @@ def register(commands: argparse._SubParsersAction) -> None:
 def handle(args: argparse.Namespace) -> int:
     """Handle `calibrate`."""
     from ..dem import calibration as cal
-    from ..model.presets import check_preset
+    from ..model.presets import PRESETS, check_preset
+    from ..model.rheology import Closures
 
     check_preset(args.preset)
     pairs = cal.parse_pairs(args.hold_out)
-    from ..model.presets import PRESETS
+    chosen = Closures.of_preset(args.preset, radial=args.radial, network=args.network)
+    model = chosen if (args.radial or args.network) else args.preset
 
     named = tuple(name.strip() for name in args.free.split(",") if name.strip())
     free = named or PRESETS[args.preset].free or tuple(cal.FREE_CONSTANTS)
@@ -60,7 +71,7 @@ def handle(args: argparse.Namespace) -> int:
     from tqdm import tqdm
 
     with tqdm(desc="fit", unit="eval", disable=args.no_progress, leave=False) as bar:
-        fit = cal.fit_constants(fitted, args.preset, free, progress=lambda: bar.update(1))
+        fit = cal.fit_constants(fitted, model, free, progress=lambda: bar.update(1))
     print(f"fit: {fit.evaluations} evaluations, cost {fit.cost:.6g}, rms residual {fit.rms:.4f}")
     for name in free:
         print(f"  {name} = {getattr(fit.constants, name):.6g}")
@@ -69,7 +80,7 @@ def handle(args: argparse.Namespace) -> int:
     for title, group in (("fitted", fitted), ("held out (validation)", held)):
         if not group:
             continue
-        ratios = cal.ratio_table(group, args.preset, fit.constants)
+        ratios = cal.ratio_table(group, model, fit.constants)
         ok = cal.meets_targets(ratios)
         print(f"\n{title}: model/DEM")
         print(f"{'e':>4} {'mu':>4} {'kappa*':>7} {'phi':>5} {'p*':>6} {'s*':>6} {'s/p':>6}  target")
@@ -96,14 +107,14 @@ def handle(args: argparse.Namespace) -> int:
         inside = [r for r in rows if r["target"] != "(outside range)"]
         print(f"targets met at {sum(r['target'] == 'met' for r in inside)}/{len(inside)} points in range")
         tables[title.split()[0]] = rows
+    if args.cross_validate:
+        print_cross_validation(fitted, model, free, args.no_progress)
     if args.figures:
         from ..dem.figures import calibration_figures
 
         for e, mu in sorted({(p.e, p.mu) for p in points}):
             held_pair = any(abs(e - a) < 1e-9 and abs(mu - b) < 1e-9 for a, b in pairs)
-            for path in calibration_figures(
-                points, e, mu, args.figures, held_pair, args.preset, fit.constants
-            ):
+            for path in calibration_figures(points, e, mu, args.figures, held_pair, model, fit.constants):
                 print(path)
     if args.json:
         args.json.parent.mkdir(parents=True, exist_ok=True)
@@ -120,3 +131,20 @@ def handle(args: argparse.Namespace) -> int:
         args.json.write_text(json.dumps(record, indent=2) + "\n")
         print(args.json)
     return 0
+
+
+def print_cross_validation(points, model, free, no_progress: bool) -> None:
+    """Leave-one-pair-out scores of the fitted points: per pair, and in all."""
+    import numpy as np
+    from tqdm import tqdm
+
+    from ..dem import calibration as cal
+
+    with tqdm(desc="cross-validate", unit="eval", disable=no_progress, leave=False) as bar:
+        scores = cal.cross_validate(points, model, free, progress=lambda: bar.update(1))
+    print("\ncross-validation (each pair left out of the fit in turn): targets met")
+    for score in scores:
+        print(f"  e {score.e:g}, mu {score.mu:g}: {score.met}/{score.in_range}")
+    everything = np.concatenate([score.residuals for score in scores])
+    met, total = sum(s.met for s in scores), sum(s.in_range for s in scores)
+    print(f"cross-validation: {met}/{total} points, rms residual {np.sqrt(np.mean(everything**2)):.4f}")

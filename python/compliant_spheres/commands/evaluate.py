@@ -12,6 +12,7 @@ import numpy as np
 
 from ..model import (
     CORRELATION_MODELS,
+    NETWORK_MODELS,
     PHIC_MODELS,
     PRESET_NAMES,
     RADIAL_MODELS,
@@ -55,6 +56,9 @@ def register(commands: argparse._SubParsersAction) -> None:
     )
     parser.add_argument("--correlation", default="", choices=CORRELATION_MODELS, help="correlation length")
     parser.add_argument("--critical", default="", choices=PHIC_MODELS, help="critical volume fraction")
+    parser.add_argument(
+        "--network", default="", choices=NETWORK_MODELS, help="stress ratio of the contact network above phic"
+    )
     parser.add_argument("--json", action="store_true", help="print JSON instead of a table")
     parser.set_defaults(handler=handle)
 
@@ -100,6 +104,7 @@ def handle(args: argparse.Namespace) -> int:
         args.restitution,
         args.correlation,
         args.critical,
+        args.network,
     )
     if not args.effects.strip():
         raise ValueError("--effects = '' names no effect; admissible: all, none or names joined by +")

@@ -50,6 +50,9 @@ FREE_CONSTANTS: dict[str, tuple[float, float, float]] = {
     "correlation_limit": (1.05, 20.0, 3.0),
     "phic_rough": (0.50, 0.63, 0.575),
     "phic_friction": (0.01, 2.0, 0.1),
+    "network_ratio_smooth": (0.0, 0.5, 0.1),
+    "network_ratio_rough": (0.05, 1.0, 0.4),
+    "contact_duration_divisor": (0.5, 20.0, 5.0),
 }
 RATIO_WEIGHT = 4.0
 # The targets of issue 17 (held-out points, 0.50 <= phi <= 0.62, kappa* >= 1e3)
@@ -158,11 +161,16 @@ def is_held_out(point: DemPoint, pairs: Sequence[tuple[float, float]], phis: Seq
     return in_pair or any(abs(point.phi - phi) < 1e-9 for phi in phis)
 
 
+def selected_closures(preset: str | Closures) -> Closures:
+    """The closures of a preset's name, or the given closures (a preset with families overridden)."""
+    return preset if isinstance(preset, Closures) else Closures.of_preset(preset)
+
+
 def model_values(
-    points: Sequence[DemPoint], preset: str, constants: ClosureConstants | None = None
+    points: Sequence[DemPoint], preset: str | Closures, constants: ClosureConstants | None = None
 ) -> np.ndarray:
     """The model's p*, s*, s/p at the points (rows), with the preset's closures and these constants."""
-    chosen = Closures.of_preset(preset)
+    chosen = selected_closures(preset)
     closures = chosen if constants is None else dataclasses.replace(chosen, constants=constants)
     out = np.empty((len(points), 3))
     groups: dict[tuple[float, float, float], list[int]] = {}
@@ -181,7 +189,7 @@ def dem_values(points: Sequence[DemPoint]) -> np.ndarray:
     return np.array([[p.p_star, p.s_star, p.ratio] for p in points])
 
 
-def residuals(points: Sequence[DemPoint], preset: str, constants: ClosureConstants) -> np.ndarray:
+def residuals(points: Sequence[DemPoint], preset: str | Closures, constants: ClosureConstants) -> np.ndarray:
     """ln(model/DEM) of p*, s* and RATIO_WEIGHT ln(model/DEM) of s/p, flattened point by point."""
     logs = np.log(model_values(points, preset, constants) / dem_values(points))
     return (logs * np.array([1.0, 1.0, RATIO_WEIGHT])).ravel()
@@ -199,21 +207,21 @@ class Fit:
 
 def fit_constants(
     points: Sequence[DemPoint],
-    preset: str = "calibrated",
+    preset: str | Closures = "calibrated",
     free: Sequence[str] = (),
     progress: Callable[[], None] | None = None,
 ) -> Fit:
     """Least-squares fit of the free constants (default: the preset's) in FREE_CONSTANTS' bounds."""
     from scipy.optimize import least_squares
 
-    check_preset(preset)
-    free = tuple(free) or PRESETS[preset].free or tuple(FREE_CONSTANTS)
+    preset_free = () if isinstance(preset, Closures) else PRESETS[check_preset(preset)].free
+    free = tuple(free) or preset_free or tuple(FREE_CONSTANTS)
     if len(points) < len(free):
         raise out_of_range("points", len(points), f">= {len(free)} fitted points (one per free constant)")
     for name in free:
         if name not in FREE_CONSTANTS:
             raise out_of_range("--free", name, " or ".join(FREE_CONSTANTS))
-    base = PRESETS[preset].constants
+    base = selected_closures(preset).constants
     low, high, start = (np.array([FREE_CONSTANTS[name][k] for name in free]) for k in range(3))
 
     def constants_of(values: np.ndarray) -> ClosureConstants:
@@ -234,7 +242,7 @@ def fit_constants(
 
 
 def ratio_table(
-    points: Sequence[DemPoint], preset: str, constants: ClosureConstants | None = None
+    points: Sequence[DemPoint], preset: str | Closures, constants: ClosureConstants | None = None
 ) -> np.ndarray:
     """model/DEM of p*, s*, s/p per point (rows)."""
     return model_values(points, preset, constants) / dem_values(points)
@@ -249,3 +257,33 @@ def meets_targets(ratios: np.ndarray) -> np.ndarray:
     """Per row of model/DEM (p*, s*, s/p): p*, s* within 1.5× and s/p within 10 %."""
     stresses = np.all((ratios[:, :2] <= STRESS_FACTOR) & (ratios[:, :2] >= 1.0 / STRESS_FACTOR), axis=1)
     return stresses & (np.abs(ratios[:, 2] - 1.0) <= RATIO_TOLERANCE)
+
+
+@dataclass(frozen=True)
+class PairScore:
+    """One (e, μ) pair left out of a fit: its points meeting the targets, and its residuals."""
+
+    e: float
+    mu: float
+    met: int
+    in_range: int
+    residuals: np.ndarray
+
+
+def cross_validate(
+    points: Sequence[DemPoint],
+    preset: str | Closures = "calibrated",
+    free: Sequence[str] = (),
+    progress: Callable[[], None] | None = None,
+) -> list[PairScore]:
+    """Leave one (e, μ) pair out in turn: fit on the others, score the pair (how a structure is chosen)."""
+    scores = []
+    for e, mu in sorted({(p.e, p.mu) for p in points}):
+        left = [p for p in points if (p.e, p.mu) == (e, mu)]
+        fit = fit_constants([p for p in points if (p.e, p.mu) != (e, mu)], preset, free, progress)
+        inside = np.array([in_target_range(p) for p in left])
+        met = meets_targets(ratio_table(left, preset, fit.constants)) & inside
+        scores.append(
+            PairScore(e, mu, int(met.sum()), int(inside.sum()), residuals(left, preset, fit.constants))
+        )
+    return scores

@@ -71,7 +71,7 @@ def calibration_figures(
     mu: float,
     out: Path,
     held_out: bool = False,
-    preset: str = "calibrated",
+    preset: object = "calibrated",
     constants: object = None,
 ) -> list[Path]:
     """Figs 5–7 for one (e, μ) side by side: default (dashed) and preset (solid) curves per κ*, DEM points."""
@@ -81,7 +81,8 @@ def calibration_figures(
 
     from ..model import Closures, dimensionless_model
 
-    fitted = Closures.of_preset(preset)
+    fitted = preset if isinstance(preset, Closures) else Closures.of_preset(preset)
+    fitted_label = preset if isinstance(preset, str) else "fitted"
     fitted = fitted if constants is None else dataclasses.replace(fitted, constants=constants)
     out = Path(out)
     out.mkdir(parents=True, exist_ok=True)
@@ -93,13 +94,13 @@ def calibration_figures(
     curves = {
         (kappa, label): dimensionless_model(kappa, e, mu, closures=closures).evaluate(phi, 1.0)
         for kappa in kappas
-        for closures, label in ((Closures(), "default"), (fitted, preset))
+        for closures, label in ((Closures(), "default"), (fitted, fitted_label))
     }
     figure, panels = plt.subplots(1, 3, figsize=(15, 4.6))
     for axes, (_, quantity, axis_label, logarithmic) in zip(panels, FIGURES, strict=True):
         for kappa, colour in zip(kappas, colours, strict=True):
             exponent = round(math.log10(kappa))
-            for label, style in (("default", "--"), (preset, "-")):
+            for label, style in (("default", "--"), (fitted_label, "-")):
                 axes.plot(
                     phi,
                     getattr(curves[kappa, label], names[quantity]),
@@ -127,7 +128,7 @@ def calibration_figures(
     panels[0].legend(fontsize=6, ncol=2)
     tag = "held out" if held_out else "fitted"
     figure.suptitle(
-        f"Figs 5-7, e = {e}, μ = {mu} ({tag}): default closures dashed, {preset} solid, DEM points"
+        f"Figs 5-7, e = {e}, μ = {mu} ({tag}): default closures dashed, {fitted_label} solid, DEM points"
     )
     figure.tight_layout()
     path = out / f"figs5-7_e{e}_mu{mu}.png"

@@ -7,6 +7,7 @@ from .critical_volume_fraction import PHIC_CLOSURES, PHIC_MODELS, critical_volum
 from .effective_restitution import RESTITUTION_CLOSURES, RESTITUTION_MODELS, effective_restitution
 from .effects import EFFECT_NAMES, Effects
 from .material import Material
+from .network_stress_ratio import NETWORK_MODELS, NETWORK_STRESS_RATIOS
 from .pair_correction import pair_correction
 from .presets import PRESET_NAMES, PRESETS
 from .radial_distribution import RADIAL_DISTRIBUTIONS, RADIAL_MODELS
@@ -17,6 +18,8 @@ __all__ = [
     "CORRELATION_LENGTHS",
     "CORRELATION_MODELS",
     "EFFECT_NAMES",
+    "NETWORK_MODELS",
+    "NETWORK_STRESS_RATIOS",
     "PHIC_CLOSURES",
     "PHIC_MODELS",
     "PRESETS",

@@ -22,7 +22,10 @@ class ClosureConstants:
     correlation_onset: float = 0.49  # φ0 where correlations set in (MODEL.md: 0.49, the freezing point)
     correlation_limit: float = 3.0  # B∞ of the `saturating` correlation length, B = min(B_BV, B∞)
     phic_rough: float = 0.575  # φ∞ of the `exponential` φc(μ) = φ∞ + (φc(0) − φ∞) exp(−μ/μφ)
-    phic_friction: float = 0.1  # μφ of the same
+    phic_friction: float = 0.1  # μφ of the same (and of the `exponential` network stress ratio)
+    network_ratio_smooth: float = 0.1  # μ0 of μ_el = μ∞ + (μ0 − μ∞) exp(−μ/μφ) (Peyneau & Roux 2008: ≈ 0.1)
+    network_ratio_rough: float = 0.4  # μ∞ of the same (a round value; fitted to DEM in issue 17)
+    contact_duration_divisor: float = 5.0  # d of τc = (σ/d)(ρp/E)^½ (MODEL.md, eq. 38: 5)
 
     def __post_init__(self) -> None:
         """Each constant must be finite and in its admissible range."""
@@ -34,12 +37,15 @@ class ClosureConstants:
             "correlation_limit": (1.0, math.inf, "correlation_limit >= 1"),
             "phic_rough": (0.49, 0.634, "0.49 < phic_rough <= 0.634"),
             "phic_friction": (0.0, math.inf, "phic_friction > 0"),
+            "network_ratio_smooth": (0.0, math.inf, "network_ratio_smooth >= 0"),
+            "network_ratio_rough": (0.0, math.inf, "network_ratio_rough >= 0"),
+            "contact_duration_divisor": (0.0, math.inf, "contact_duration_divisor > 0"),
         }
         for field in fields(self):
             low, high, text = ranges[field.name]
             value = getattr(self, field.name)
             inside = math.isfinite(value) and low <= value <= high
-            if field.name in ("phic_rough", "phic_friction"):
+            if field.name in ("phic_rough", "phic_friction", "contact_duration_divisor"):
                 inside = inside and value > low
             if field.name == "correlation_onset":
                 inside = inside and value < high

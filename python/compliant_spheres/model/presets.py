@@ -21,18 +21,22 @@ class Preset(NamedTuple):
     restitution: str
     correlation: str
     critical: str
+    network: str
     constants: ClosureConstants
     source: str
     free: tuple[str, ...] = ()  # the constants `compliant-spheres calibrate` fits for this preset
 
 
 CALIBRATED_CONSTANTS = ClosureConstants(  # `compliant-spheres calibrate` (docs/dem-calibration/fit.json)
-    radial_dense=0.646025476226902,
-    correlation_coefficient=2.0616177205802964,
-    correlation_exponent=1.8821687446068491,
-    correlation_onset=0.38857739936752544,
-    phic_rough=0.5603143719674546,
-    phic_friction=0.3933268772303068,
+    radial_dense=0.7048698833933956,
+    correlation_coefficient=1.9125764153800338,
+    correlation_exponent=1.8550113858648565,
+    correlation_onset=0.39727028451386887,
+    phic_rough=0.5594745620865449,
+    phic_friction=0.34818116061777327,
+    network_ratio_smooth=0.2448976818944552,
+    network_ratio_rough=0.43532781652715985,
+    contact_duration_divisor=3.6863868592922366,
 )
 
 CALIBRATED_FREE = (
@@ -42,16 +46,26 @@ CALIBRATED_FREE = (
     "correlation_onset",
     "phic_rough",
     "phic_friction",
+    "network_ratio_smooth",
+    "network_ratio_rough",
+    "contact_duration_divisor",
 )
 
 PRESETS: dict[str, Preset] = {
     "default": Preset(
-        "seed", "JenkinsZhang2002", "BerziVescovi2015", "ChialvoSunSundaresan2012", LITERATURE, "MODEL.md"
+        "seed",
+        "JenkinsZhang2002",
+        "BerziVescovi2015",
+        "ChialvoSunSundaresan2012",
+        "kinetic",
+        LITERATURE,
+        "MODEL.md",
     ),
     "calibrated": Preset(
         "ChialvoSundaresan2013",
         "JenkinsZhang2002",
         "jammingSaturated",
+        "exponential",
         "exponential",
         CALIBRATED_CONSTANTS,
         "fitted to monodisperse LAMMPS DEM (docs/dem.md 'Calibration', issue 17)",

@@ -23,6 +23,7 @@ from .effective_restitution import check_restitution_model, effective_restitutio
 from .effects import Effects
 from .errors import out_of_range
 from .material import Material
+from .network_stress_ratio import check_network_model, network_stress_ratio
 from .pair_correction import pair_correction
 from .presets import DEFAULT_PRESET, PRESETS, check_preset
 from .radial_distribution import (
@@ -45,6 +46,7 @@ class Closures:
     restitution: str = _DEFAULT.restitution
     correlation: str = _DEFAULT.correlation
     critical: str = _DEFAULT.critical
+    network: str = _DEFAULT.network
     constants: ClosureConstants = _DEFAULT.constants
 
     def __post_init__(self) -> None:
@@ -53,6 +55,7 @@ class Closures:
         check_restitution_model(self.restitution)
         check_correlation_model(self.correlation)
         check_phic_model(self.critical)
+        check_network_model(self.network)
 
     @classmethod
     def of_preset(
@@ -62,6 +65,7 @@ class Closures:
         restitution: str = "",
         correlation: str = "",
         critical: str = "",
+        network: str = "",
     ) -> Closures:
         """The preset's closures and constants (empty: `default`), each family overridden if named."""
         chosen = PRESETS[check_preset(preset or DEFAULT_PRESET)]
@@ -70,6 +74,7 @@ class Closures:
             restitution or chosen.restitution,
             correlation or chosen.correlation,
             critical or chosen.critical,
+            network or chosen.network,
             chosen.constants,
         )
 
@@ -99,7 +104,11 @@ class CompliantSpheres:
         k = self.closures.constants
         self.phic = critical_volume_fraction(m.mu, fx.friction, m.phic, self.closures.critical, k)
         self.youngs_modulus = m.young if fx.compliance else None
-        self.contact_duration = contact_duration(m.sigma, m.rho_p, self.youngs_modulus)
+        self.contact_duration = contact_duration(
+            m.sigma, m.rho_p, self.youngs_modulus, k.contact_duration_divisor
+        )
+        # μ_el of the contact network's stresses (None: the kinetic η of MODEL.md eq. 46)
+        self.network_ratio = network_stress_ratio(m.mu, fx.friction, self.closures.network, k)
         self.temperature_coefficient = temperature_coefficient(self.pair_correction, self.epsilon)
         self.balance = BalanceCoefficients(
             production=self.pair_correction / 15.0,
@@ -163,14 +172,18 @@ class CompliantSpheres:
         g0_prime = radial_distribution_prime(phi_safe, self.phic, closures.radial, closures.constants)
         out = collisional_stresses(self.stress, phi, shear_rate, x, g0, g0_prime)
         if np.any(jammed):
-            jam = jammed_stresses(self.stress, phi, shear_rate, x, fluctuation_ratio)
+            jam = jammed_stresses(self.stress, phi, shear_rate, x, fluctuation_ratio, self.network_ratio)
             for name in ("p", "s", "collision_frequency", "p_prime", "nu"):
                 setattr(out, name, np.where(jammed, getattr(jam, name), getattr(out, name)))
         nu, nu_capped = out.nu, np.zeros_like(above)
         if lim.nu_max is not None:
             nu_capped = nu > lim.nu_max
             nu = np.minimum(nu, lim.nu_max)
-        ratio = self.stress.stress_ratio_factor * fluctuation_ratio  # s/p = η in every regime
+        ratio = self.stress.stress_ratio_factor * fluctuation_ratio  # s/p = η in every regime (kinetic)
+        if self.network_ratio is not None:
+            with np.errstate(divide="ignore", invalid="ignore"):
+                # the network's own μ_el: s/p = (η p_coll + μ_el p_el)/p above φc
+                ratio = np.where(jammed & (out.p > 0.0), out.s / out.p, ratio)
         temperature = x**2
         gamma = dissipation_rate(
             self.stress, np.where(jammed, self.phic, phi), length, temperature, out.collision_frequency

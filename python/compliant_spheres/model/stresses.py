@@ -71,23 +71,32 @@ def jammed_stresses(
     shear_rate: np.ndarray,
     x: np.ndarray,
     fluctuation_ratio: np.ndarray,
+    network_ratio: float | None = None,
 ) -> Stresses:
-    """φ ≥ φc, compliant spheres: eqs. 44–47; the elastic parts are the contactNetwork effect."""
+    """φ ≥ φc, compliant spheres: eqs. 44–47; the elastic parts are the contactNetwork effect.
+
+    The elastic shear stress is η p_el (MODEL.md) or, with a network stress ratio μ_el (the
+    `exponential` row of network_stress_ratio.py), μ_el p_el.
+    """
     tau = c.contact_duration
     elastic_pressure = c.elastic_modulus * (phi - c.phic)  # (π/8) E (φ − φc)
     p = c.rho_p * c.phic * (1.0 + c.epsilon) * SQRT_PI / 12.0 * c.sigma * x / tau + elastic_pressure
     eta = c.stress_ratio_factor * fluctuation_ratio  # η = c_η σu'/T^½ (eq. 46)
-    s = c.pair_correction / 15.0 * c.rho_p * c.phic * c.sigma**2 * shear_rate / tau + eta * elastic_pressure
+    network = eta if network_ratio is None else network_ratio
+    s = (
+        c.pair_correction / 15.0 * c.rho_p * c.phic * c.sigma**2 * shear_rate / tau
+        + network * elastic_pressure
+    )
     frequency = np.full_like(p, 1.0 / tau)
     p_prime = np.full_like(p, c.elastic_modulus)
     # ν = s/(ρp φ u'); the elastic part is a yield stress, unbounded as T, u' → 0.
     # (Evaluated for the whole batch; the caller keeps it only where φ ≥ φc > 0.)
     with np.errstate(divide="ignore", invalid="ignore"):
-        yield_part = np.where(
-            elastic_pressure > 0.0,
-            c.stress_ratio_factor * c.sigma / x * elastic_pressure / (c.rho_p * phi),
-            0.0,
+        # s_el/(ρp φ u'): c_η σ/x p_el/(ρp φ) (kinetic) or μ_el p_el/(ρp φ u')
+        per_rate = (
+            c.stress_ratio_factor * c.sigma / x if network_ratio is None else network_ratio / shear_rate
         )
+        yield_part = np.where(elastic_pressure > 0.0, per_rate * elastic_pressure / (c.rho_p * phi), 0.0)
         nu = c.pair_correction / 15.0 * c.phic * c.sigma**2 / (phi * tau) + yield_part
     return Stresses(p, s, frequency, p_prime, nu)
 

@@ -54,6 +54,8 @@ def model_coefficients(scene: Scene) -> dict[str, Any]:
     if options.closures or options.correlation or options.critical:  # else the C++ defaults, as before
         coeffs["correlationLength"] = closures.correlation
         coeffs["criticalVolumeFraction"] = closures.critical
+    if options.closures or options.network:
+        coeffs["networkStressRatio"] = closures.network
     if options.full_pressure_gradient == "on":  # written only when on: other cases stay as they were
         coeffs["fullPressureGradient"] = "on"
     if options.pressure_flux != "secant":  # likewise: written only when not the default

@@ -108,6 +108,7 @@ class ModelOptions:
     restitution: str = ""
     correlation: str = ""
     critical: str = ""
+    network: str = ""
     nu_max: float = 1e3
     rcp_gap: float = 1e-4
     phic_gap: float = 1e-3
@@ -153,7 +154,7 @@ class ModelOptions:
     def selected_closures(self) -> Closures:
         """The closures of [model]: the preset's, each family overridden where named."""
         return Closures.of_preset(
-            self.closures, self.radial, self.restitution, self.correlation, self.critical
+            self.closures, self.radial, self.restitution, self.correlation, self.critical, self.network
         )
 
 

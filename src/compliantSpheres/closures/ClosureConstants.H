@@ -37,6 +37,15 @@ struct ClosureConstants
     double phicRough = 0.575;
     double phicFriction = 0.1;
 
+    //- mu_0 and mu_inf of the exponential network stress ratio
+    //  mu_el = mu_inf + (mu_0 - mu_inf) exp(-mu/mu_phi) (mu_0 about 0.1 without
+    //  friction: Peyneau & Roux 2008; mu_inf a round value)
+    double networkRatioSmooth = 0.1;
+    double networkRatioRough = 0.4;
+
+    //- d of tauc = (sigma/d)(rhoP/E)^(1/2) (MODEL.md, paper eq. 38: 5)
+    double contactDurationDivisor = 5.0;
+
     //- Each constant finite and in its range (the Python twin's messages)
     void check() const
     {
@@ -81,6 +90,28 @@ struct ClosureConstants
         if (!(std::isfinite(phicFriction) && phicFriction > 0))
         {
             throwInputError("phicFriction", phicFriction, "phicFriction > 0");
+        }
+        if (!(std::isfinite(networkRatioSmooth) && networkRatioSmooth >= 0))
+        {
+            throwInputError
+            (
+                "networkRatioSmooth", networkRatioSmooth, "networkRatioSmooth >= 0"
+            );
+        }
+        if (!(std::isfinite(networkRatioRough) && networkRatioRough >= 0))
+        {
+            throwInputError
+            (
+                "networkRatioRough", networkRatioRough, "networkRatioRough >= 0"
+            );
+        }
+        if (!(std::isfinite(contactDurationDivisor) && contactDurationDivisor > 0))
+        {
+            throwInputError
+            (
+                "contactDurationDivisor", contactDurationDivisor,
+                "contactDurationDivisor > 0"
+            );
         }
     }
 };

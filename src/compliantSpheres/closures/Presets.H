@@ -26,6 +26,7 @@ struct Preset
     const char* restitution;
     const char* correlation;
     const char* critical;
+    const char* network;
     ClosureConstants constants;
     const char* source;
 };
@@ -40,12 +41,15 @@ namespace presetConstants
 inline ClosureConstants calibrated()
 {
     ClosureConstants constants;
-    constants.radialDense = 0.646025476226902;
-    constants.correlationCoefficient = 2.0616177205802964;
-    constants.correlationExponent = 1.8821687446068491;
-    constants.correlationOnset = 0.38857739936752544;
-    constants.phicRough = 0.5603143719674546;
-    constants.phicFriction = 0.3933268772303068;
+    constants.radialDense = 0.7048698833933956;
+    constants.correlationCoefficient = 1.9125764153800338;
+    constants.correlationExponent = 1.8550113858648565;
+    constants.correlationOnset = 0.39727028451386887;
+    constants.phicRough = 0.5594745620865449;
+    constants.phicFriction = 0.34818116061777327;
+    constants.networkRatioSmooth = 0.2448976818944552;
+    constants.networkRatioRough = 0.43532781652715985;
+    constants.contactDurationDivisor = 3.6863868592922366;
     return constants;
 }
 
@@ -57,11 +61,11 @@ const Preset presets[] =
 {
     {
         "default", "seed", "JenkinsZhang2002", "BerziVescovi2015",
-        "ChialvoSunSundaresan2012", ClosureConstants(), "MODEL.md"
+        "ChialvoSunSundaresan2012", "kinetic", ClosureConstants(), "MODEL.md"
     },
     {
         "calibrated", "ChialvoSundaresan2013", "JenkinsZhang2002",
-        "jammingSaturated", "exponential", presetConstants::calibrated(),
+        "jammingSaturated", "exponential", "exponential", presetConstants::calibrated(),
         "fitted to monodisperse LAMMPS DEM (docs/dem.md 'Calibration', issue 17)"
     },
 };

@@ -23,8 +23,8 @@ const char* const knownKeywords[] =
 {
     "sigma", "rhoP", "e", "mu", "beta0", "kn", "E", "phic", "effects",
     "radialDistribution", "effectiveRestitution", "correlationLength",
-    "criticalVolumeFraction", "closures", "rcpGap", "phicGap",
-    "nuMax", "tolerance", "maxIterations", "fullPressureGradient",
+    "criticalVolumeFraction", "networkStressRatio", "closures", "rcpGap",
+    "phicGap", "nuMax", "tolerance", "maxIterations", "fullPressureGradient",
     "pressureFlux", "Prt"
 };
 
@@ -230,7 +230,8 @@ void Foam::compliantSpheresCoefficients::readClosures()
             nameOf(::compliantSpheres::effectiveRestitutionKeyword),
             nameOf(::compliantSpheres::correlationLengthKeyword),
             nameOf(::compliantSpheres::criticalVolumeFractionKeyword),
-            nameOf(::compliantSpheres::presetKeyword)
+            nameOf(::compliantSpheres::presetKeyword),
+            nameOf(::compliantSpheres::networkStressRatioKeyword)
         );
     }
     catch (const ::compliantSpheres::InputError& error)

@@ -124,6 +124,7 @@ void Foam::RASModels::compliantSpheresModel::readCoefficients()
         << typeName << ": correlationLength "
         << model_->closures().correlation->name
         << ", criticalVolumeFraction " << model_->closures().critical->name
+        << ", networkStressRatio " << model_->closures().network->name
         << nl
         << typeName << ": epsilon " << model_->effectiveRestitution()
         << ", phic " << model_->criticalVolumeFraction()

@@ -47,7 +47,7 @@ using namespace compliantSpheres;
 const char* const programName = "compliantSpheresEvaluate";
 
 //- The input columns, in the Python CLI's order.  The first three are the
-//  state (phi, u', div u), the last six words; the others set a Material
+//  state (phi, u', div u), the last seven words; the others set a Material
 //  field (an empty cell keeps the Material's default).
 struct Column
 {
@@ -75,9 +75,10 @@ const Column columns[] =
     {"correlation", false, nullptr, correlationLengthKeyword},
     {"critical", false, nullptr, criticalVolumeFractionKeyword},
     {"preset", false, nullptr, presetKeyword},                // default: the first preset
+    {"network", false, nullptr, networkStressRatioKeyword},
 };
 const int nColumns = sizeof(columns)/sizeof(columns[0]);
-const int nWords = 6;
+const int nWords = 7;
 const int firstWord = nColumns - nWords;
 
 //- The output columns; the regime (no number) is spelt by name
@@ -140,6 +141,7 @@ void printUsage(std::FILE* stream)
         "    restitution  %s\n"
         "    correlation  %s\n"
         "    critical     %s\n"
+        "    network      %s\n"
         "Output: the input columns as given, then\n"
         "  %s\n"
         "printed with %%.17g; nan where the point is inadmissible (rigid spheres\n"
@@ -152,7 +154,8 @@ void printUsage(std::FILE* stream)
         closureNames(radialDistributions).c_str(),
         closureNames(effectiveRestitutions).c_str(),
         closureNames(correlationLengths).c_str(),
-        closureNames(criticalVolumeFractions).c_str(), outputHeader().c_str()
+        closureNames(criticalVolumeFractions).c_str(),
+        closureNames(networkStressRatios).c_str(), outputHeader().c_str()
     );
 }
 
@@ -344,7 +347,7 @@ std::string evaluateTable(std::istream& input, long& nRows)
                         Closures::select
                         (
                             key.words[1], key.words[2], key.words[3],
-                            key.words[4], key.words[5]
+                            key.words[4], key.words[5], key.words[6]
                         )
                     )
                 );
