@@ -15,6 +15,7 @@ import math
 import re
 import subprocess
 import sys
+import tomllib
 from pathlib import Path
 
 import numpy as np
@@ -39,6 +40,7 @@ from compliant_spheres.model.network_stress_ratio import network_stress_ratio
 from compliant_spheres.model.radial_distribution import RADIAL_DISTRIBUTIONS, radial_distribution
 from compliant_spheres.scenes import scene_from_dict
 from compliant_spheres.scenes.case_files import model_coefficients
+from compliant_spheres.scenes.kinds.inclined_chute.reference import stress_ratio
 from compliant_spheres.table import evaluate_table
 
 CALIBRATED = PRESETS["calibrated"].constants
@@ -285,3 +287,13 @@ def test_cli_and_csv_select_the_preset(tmp_path: Path) -> None:
     states.write_text("phi,shear_rate,kn,rho_p,sigma,e,mu,preset\n0.56,1,1e4,1,1,0.7,0.5,fitted\n")
     done = cli("evaluate", "--input", str(states), "--output", str(tmp_path / "bad.csv"))
     assert done.returncode == 2 and "preset = 'fitted' is out of range" in done.stderr
+
+
+def test_chute_refuses_a_rate_dependent_network_ratio(project_root: Path) -> None:
+    """inclinedChute's 1-D solution needs s/p(φ) alone: network `exponential` is refused by name."""
+    raw = tomllib.loads((project_root / "tutorials" / "inclinedChute" / "scene.toml").read_text())
+    raw.setdefault("model", {})["closures"] = "calibrated"
+    with pytest.raises(ValueError, match=r"model.network = 'exponential' is out of range for inclinedChute"):
+        stress_ratio(scene_from_dict(raw).reference(), 0.5)
+    raw["model"]["network"] = "kinetic"
+    assert 0.3 < float(stress_ratio(scene_from_dict(raw).reference(), 0.5)) < 0.7

@@ -44,7 +44,13 @@ class ChuteProfile:
 
 
 def stress_ratio(model: CompliantSpheres, phi: np.ndarray | float) -> np.ndarray:
-    """s/p in simple shear at φ (independent of u' for every effects set)."""
+    """s/p in simple shear at φ (independent of u' for every effects set with the kinetic network)."""
+    if model.network_ratio is not None:
+        # With the network's own μ_el, s/p above φc depends on u' as well: no φ* of tanθ alone
+        raise ValueError(
+            f"model.network = {model.closures.network!r} is out of range for inclinedChute; admissible: "
+            'kinetic (its 1-D solution needs s/p independent of u\'; give network = "kinetic")'
+        )
     return np.asarray(model.evaluate(phi, 1.0).ratio, dtype=float)
 
 

@@ -106,13 +106,15 @@ def _scalars(values: np.ndarray):
 
 
 def yield_depth(scene: Scene, shear_stress: float) -> float:
-    """Depth below the bed's top where the static bed's yield stress η p_el reaches shear_stress."""
+    """Depth below the bed's top where the static bed's yield stress (η or μ_el) p_el reaches shear_stress."""
     top = scene.flow.bed_top
     y = cell_centres_y(scene)
     y = y[y < top]
     phi, p = integrate_down(scene, top, y)
     model = scene.reference()
     out = model.evaluate(phi, 1.0, 0.0)  # η = s/p is independent of u' in simple shear
-    yield_stress = np.asarray(out.ratio) * p
+    # the static bed's ratio: η (kinetic network), or the network's own μ_el (u' → 0)
+    ratio = np.asarray(out.ratio) if model.network_ratio is None else model.network_ratio
+    yield_stress = ratio * p
     order = np.argsort(top - y)
     return float(np.interp(shear_stress, yield_stress[order], (top - y)[order], right=math.inf))
