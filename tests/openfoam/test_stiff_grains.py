@@ -1,6 +1,7 @@
 """Issue 14: real grains in packed regions. A glass column (E = 63 GPa) settles to rest at its own
 stiffness and the flow's time step (the model re-evaluated in every outer corrector), and at the
-planner's numerical stiffness and the elastic time step, with the real Debian solver."""
+planner's numerical stiffness and the elastic time step, and with the calibrated closures (issue
+17), with the real Debian solver."""
 
 from __future__ import annotations
 
@@ -63,6 +64,24 @@ def test_glass_column_settles_at_its_own_stiffness(tmp_path: Path, foam_env: dic
     # of glass's bed on one rank, 6e-5 on two (its φ ≈ φc to 1e-8), where the planned stiffness
     # below is off by 5e-4
     assert_at_rest_on_its_static_bed(scene, outcome, tmp_path / "glass", volume_error=1e-8, phi_error=1e-4)
+
+
+def test_glass_column_settles_with_the_calibrated_closures(tmp_path: Path, foam_env: dict) -> None:
+    """The same column at glass's E with `closures = "calibrated"` (issue 17: the contact network's own
+    μ_el makes ν's yield part ∝ 1/u', +∞ at u' = 0 under compression, where the kinetic η's stays
+    finite; ν_max caps it): stable at Δt = 1e-4 s, at rest on its static bed (φc(0.5) = 0.5772 of
+    the preset), mass kept to 1e-8."""
+    text = (HARD_CASES / "glass_settling_column.toml").read_text()
+    text = text.replace('effects = "all"\n', 'effects = "all"\nclosures = "calibrated"\n')
+    path = tmp_path / "calibrated.toml"
+    path.write_text(text)
+    scene = load_scene(path)
+    assert scene.model.closures == "calibrated" and scene.reference().network_ratio is not None
+    outcome = run_hard_case(scene, tmp_path / "glass")
+    assert "networkStressRatio exponential" in (tmp_path / "glass" / "log.twoPhaseEulerFoam").read_text()
+    # Measured: volume +4.4e-9, φ within 2.3e-6 of its static bed, bottom φ = 0.57720, 25 s
+    assert_at_rest_on_its_static_bed(scene, outcome, tmp_path / "glass", volume_error=1e-8, phi_error=1e-4)
+    assert outcome.fields.alpha.max() == pytest.approx(scene.reference().phic, abs=1e-4)
 
 
 def test_glass_column_settles_at_the_planned_stiffness(tmp_path: Path, foam_env: dict) -> None:
