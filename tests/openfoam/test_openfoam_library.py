@@ -32,6 +32,7 @@ from foam_helpers import (
 
 from compliant_spheres.model import (
     CORRELATION_MODELS,
+    NETWORK_MODELS,
     PRESET_NAMES,
     PRESETS,
     RADIAL_MODELS,
@@ -385,6 +386,10 @@ BAD_COEFFICIENTS = {
     "unknown-correlation-length": (
         {"+correlationLength": "Jenkins2007"},
         "correlationLength = 'Jenkins2007' is out of range; admissible: " + " or ".join(CORRELATION_MODELS),
+    ),
+    "unknown-network-stress-ratio": (
+        {"+networkStressRatio": "Coulomb"},
+        "networkStressRatio = 'Coulomb' is out of range; admissible: " + " or ".join(NETWORK_MODELS),
     ),
     "unknown-effective-restitution": (
         {"effectiveRestitution": "Walton"},
