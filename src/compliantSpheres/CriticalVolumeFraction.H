@@ -47,6 +47,20 @@ inline double criticalVolumeFraction(double mu)
 }
 
 
+//- rough + (smooth - rough) exp(-mu/scale): smooth at mu = 0, rough for very
+//  rough spheres (phic's exponential row; the network stress ratio's too)
+inline double exponentialInFriction
+(
+    double mu,
+    double smooth,
+    double rough,
+    double scale
+)
+{
+    return rough + (smooth - rough)*std::exp(-mu/scale);
+}
+
+
 //- One critical volume fraction: name, phic(mu, constants), its source
 struct CriticalVolumeFractionClosure
 {
@@ -68,11 +82,11 @@ inline double chialvoSunSundaresan2012(double mu, const ClosureConstants&)
 
 inline double exponential(double mu, const ClosureConstants& constants)
 {
-    const double rough = constants.phicRough;
-    return
-        rough
-      + (frictionlessCriticalVolumeFraction - rough)
-       *std::exp(-mu/constants.phicFriction);
+    return exponentialInFriction
+    (
+        mu, frictionlessCriticalVolumeFraction, constants.phicRough,
+        constants.phicFriction
+    );
 }
 
 } // End namespace criticalVolumeFractionClosures

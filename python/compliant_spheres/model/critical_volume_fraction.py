@@ -29,10 +29,14 @@ def _chialvo_sun_sundaresan(mu: float, constants: ClosureConstants) -> float:
     return float(np.interp(mu, FRICTION_POINTS, PHIC_POINTS))
 
 
+def exponential_in_friction(mu: float, smooth: float, rough: float, scale: float) -> float:
+    """rough + (smooth − rough) exp(−μ/scale): `smooth` at μ = 0, `rough` for very rough spheres."""
+    return rough + (smooth - rough) * math.exp(-mu / scale)
+
+
 def _exponential(mu: float, constants: ClosureConstants) -> float:
     """φ∞ + (φc(0) − φ∞) exp(−μ/μφ): frictionless at μ = 0, φ∞ for very rough spheres."""
-    rough = constants.phic_rough
-    return rough + (FRICTIONLESS_PHIC - rough) * math.exp(-mu / constants.phic_friction)
+    return exponential_in_friction(mu, FRICTIONLESS_PHIC, constants.phic_rough, constants.phic_friction)
 
 
 class PhicClosure(NamedTuple):

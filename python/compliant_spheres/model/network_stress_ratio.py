@@ -16,18 +16,18 @@ C++ twin is src/compliantSpheres/closures/NetworkStressRatio.H); the first entry
 
 from __future__ import annotations
 
-import math
 from collections.abc import Callable
 from typing import NamedTuple
 
 from .closure_constants import ClosureConstants
+from .critical_volume_fraction import exponential_in_friction
 from .errors import check_name
 
 
 def _exponential(mu: float, constants: ClosureConstants) -> float:
-    """μ_el = μ∞ + (μ0 − μ∞) exp(−μ/μφ): μ0 without friction, μ∞ for very rough spheres."""
-    rough = constants.network_ratio_rough
-    return rough + (constants.network_ratio_smooth - rough) * math.exp(-mu / constants.phic_friction)
+    """μ_el = μ∞ + (μ0 − μ∞) exp(−μ/μφ): μ0 without friction, μ∞ for very rough spheres (φc's form)."""
+    k = constants
+    return exponential_in_friction(mu, k.network_ratio_smooth, k.network_ratio_rough, k.phic_friction)
 
 
 class NetworkClosure(NamedTuple):

@@ -26,8 +26,7 @@
 
 #include "ClosureConstants.H"
 #include "ClosureTable.H"
-
-#include <cmath>
+#include "../CriticalVolumeFraction.H"
 
 namespace compliantSpheres
 {
@@ -49,10 +48,11 @@ namespace networkStressRatioClosures
 
 inline double exponential(double mu, const ClosureConstants& constants)
 {
-    const double rough = constants.networkRatioRough;
-    return
-        rough
-      + (constants.networkRatioSmooth - rough)*std::exp(-mu/constants.phicFriction);
+    return exponentialInFriction
+    (
+        mu, constants.networkRatioSmooth, constants.networkRatioRough,
+        constants.phicFriction
+    );
 }
 
 } // End namespace networkStressRatioClosures
