@@ -49,8 +49,13 @@ def handle(args: argparse.Namespace) -> int:
 
     check_preset(args.preset)
     pairs = cal.parse_pairs(args.hold_out)
-    chosen = Closures.of_preset(args.preset, radial=args.radial, network=args.network)
-    model = chosen if (args.radial or args.network) else args.preset
+    # a structure to try: the preset with a family replaced (else the preset by name)
+    overridden = args.radial or args.network
+    model = (
+        Closures.of_preset(args.preset, radial=args.radial, network=args.network)
+        if overridden
+        else args.preset
+    )
 
     named = tuple(name.strip() for name in args.free.split(",") if name.strip())
     free = named or PRESETS[args.preset].free or tuple(cal.FREE_CONSTANTS)

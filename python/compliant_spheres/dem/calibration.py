@@ -161,17 +161,17 @@ def is_held_out(point: DemPoint, pairs: Sequence[tuple[float, float]], phis: Seq
     return in_pair or any(abs(point.phi - phi) < 1e-9 for phi in phis)
 
 
-def selected_closures(preset: str | Closures) -> Closures:
-    """The closures of a preset's name, or the given closures (a preset with families overridden)."""
-    return preset if isinstance(preset, Closures) else Closures.of_preset(preset)
+def closures_with(preset: str | Closures, constants: ClosureConstants | None = None) -> Closures:
+    """A preset's closures by name, or the given ones (families overridden), with these constants."""
+    chosen = preset if isinstance(preset, Closures) else Closures.of_preset(preset)
+    return chosen if constants is None else dataclasses.replace(chosen, constants=constants)
 
 
 def model_values(
     points: Sequence[DemPoint], preset: str | Closures, constants: ClosureConstants | None = None
 ) -> np.ndarray:
     """The model's p*, s*, s/p at the points (rows), with the preset's closures and these constants."""
-    chosen = selected_closures(preset)
-    closures = chosen if constants is None else dataclasses.replace(chosen, constants=constants)
+    closures = closures_with(preset, constants)
     out = np.empty((len(points), 3))
     groups: dict[tuple[float, float, float], list[int]] = {}
     for i, point in enumerate(points):
@@ -221,7 +221,7 @@ def fit_constants(
     for name in free:
         if name not in FREE_CONSTANTS:
             raise out_of_range("--free", name, " or ".join(FREE_CONSTANTS))
-    base = selected_closures(preset).constants
+    base = closures_with(preset).constants
     low, high, start = (np.array([FREE_CONSTANTS[name][k] for name in free]) for k in range(3))
 
     def constants_of(values: np.ndarray) -> ClosureConstants:

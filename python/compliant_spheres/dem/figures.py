@@ -75,15 +75,13 @@ def calibration_figures(
     constants: object = None,
 ) -> list[Path]:
     """Figs 5–7 for one (e, μ) side by side: default (dashed) and preset (solid) curves per κ*, DEM points."""
-    import dataclasses
-
     import numpy as np
 
     from ..model import Closures, dimensionless_model
+    from .calibration import closures_with
 
-    fitted = preset if isinstance(preset, Closures) else Closures.of_preset(preset)
+    fitted = closures_with(preset, constants)
     fitted_label = preset if isinstance(preset, str) else "fitted"
-    fitted = fitted if constants is None else dataclasses.replace(fitted, constants=constants)
     out = Path(out)
     out.mkdir(parents=True, exist_ok=True)
     mine = [p for p in points if abs(p.e - e) < 1e-9 and abs(p.mu - mu) < 1e-9]
