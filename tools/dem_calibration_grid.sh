@@ -3,8 +3,10 @@
 # reduced settings (N = 1000, 3 + 12 units of strain, 6 blocks of 2), one point at a time,
 # serial lmp under nice.  Each pair's points go to results/dem-cal/e<e>_mu<mu>/ (resumable).
 # Phase 5 runs the two validation pairs (e, mu) = (0.8, 0.2), (0.8, 0.4), chosen before any of
-# their points was run and never fitted (docs/dem.md "Validation on new pairs").
-# Usage: tools/dem_calibration_grid.sh [phase ...]   (phases: 1 2 3 4 5; default 1-4)
+# their points was run and never fitted (docs/dem.md "Validation on new pairs").  Phase 6 runs
+# the second validation set, (0.7, 0.4) and (0.9, 0.2), chosen and run (results unread) before
+# the refit on phases 1-5 was written into both codes.
+# Usage: tools/dem_calibration_grid.sh [phase ...]   (phases: 1 2 3 4 5 6; default 1-4)
 set -e
 cd "$(dirname "$0")/.."
 cs=".venv/bin/compliant-spheres"
@@ -14,14 +16,22 @@ grid() {  # e mu kappas phis [extra]
     nice -n 10 $cs dem-compare --e "$1" --mu "$2" --kappa "$3" --phi "$4" $reduced $5 \
         --out "results/dem-cal/e$1_mu$2" > /dev/null || true
 }
-validation_pairs="0.8,0.2 0.8,0.4"
+validate() {  # the validation grid of one pair: e mu
+    grid "$1" "$2" 1e4 0.50,0.54,0.56,0.58,0.60,0.62
+    grid "$1" "$2" 1e3 0.50,0.56,0.60,0.62
+    grid "$1" "$2" 1e5 0.50,0.56,0.60,0.62
+}
 for phase in ${*:-1 2 3 4}; do
+    if [ "$phase" = 6 ]; then
+        validate 0.7 0.4
+        validate 0.9 0.2
+        grid 0.7 0.4 1e6 0.60 "--particles 500"
+        grid 0.9 0.2 1e6 0.58 "--particles 500"
+        continue
+    fi
     if [ "$phase" = 5 ]; then
-        for pair in $validation_pairs; do
-            e=${pair%,*}; mu=${pair#*,}
-            grid "$e" "$mu" 1e4 0.50,0.54,0.56,0.58,0.60,0.62
-            grid "$e" "$mu" 1e3 0.50,0.56,0.60,0.62
-            grid "$e" "$mu" 1e5 0.50,0.56,0.60,0.62
+        for pair in "0.8 0.2" "0.8 0.4"; do
+            validate $pair
         done
         grid 0.8 0.2 1e6 0.58 "--particles 500"
         grid 0.8 0.4 1e6 0.60 "--particles 500"

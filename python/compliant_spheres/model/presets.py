@@ -28,15 +28,15 @@ class Preset(NamedTuple):
 
 
 CALIBRATED_CONSTANTS = ClosureConstants(  # `compliant-spheres calibrate` (docs/dem-calibration/fit.json)
-    radial_dense=0.7048698833933956,
-    correlation_coefficient=1.9125764153800338,
-    correlation_exponent=1.8550113858648565,
-    correlation_onset=0.39727028451386887,
-    phic_rough=0.5594745620865449,
-    phic_friction=0.34818116061777327,
-    network_ratio_smooth=0.2448976818944552,
-    network_ratio_rough=0.43532781652715985,
-    contact_duration_divisor=3.6863868592922366,
+    radial_dense=0.7029342513902733,
+    correlation_coefficient=2.0249158060386634,
+    correlation_exponent=1.8719366713040044,
+    correlation_onset=0.4047113019055653,
+    phic_rough=0.5598227080952078,
+    phic_friction=0.3518992541636169,
+    network_ratio_smooth=0.2473097321000399,
+    network_ratio_rough=0.4351971152666506,
+    contact_duration_divisor=3.8619896652577763,
 )
 
 CALIBRATED_FREE = (

@@ -41,15 +41,15 @@ namespace presetConstants
 inline ClosureConstants calibrated()
 {
     ClosureConstants constants;
-    constants.radialDense = 0.7048698833933956;
-    constants.correlationCoefficient = 1.9125764153800338;
-    constants.correlationExponent = 1.8550113858648565;
-    constants.correlationOnset = 0.39727028451386887;
-    constants.phicRough = 0.5594745620865449;
-    constants.phicFriction = 0.34818116061777327;
-    constants.networkRatioSmooth = 0.2448976818944552;
-    constants.networkRatioRough = 0.43532781652715985;
-    constants.contactDurationDivisor = 3.6863868592922366;
+    constants.radialDense = 0.7029342513902733;
+    constants.correlationCoefficient = 2.0249158060386634;
+    constants.correlationExponent = 1.8719366713040044;
+    constants.correlationOnset = 0.4047113019055653;
+    constants.phicRough = 0.5598227080952078;
+    constants.phicFriction = 0.3518992541636169;
+    constants.networkRatioSmooth = 0.2473097321000399;
+    constants.networkRatioRough = 0.4351971152666506;
+    constants.contactDurationDivisor = 3.8619896652577763;
     return constants;
 }
 
