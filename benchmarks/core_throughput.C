@@ -6,8 +6,11 @@
         shear (div(u) = 0, closed-form T) and once with div(u) != 0 (uniform in
         [-10, 10] 1/s: quadratic or bracketed-Newton cubic T solve).  The same
         states again with the calibrated preset (closures/Presets.H), and the
-        ratio of its cost per state to the default's (issue 17: <= 1.1).  Each
-        figure is the median of 5 repeats, the two presets interleaved.
+        ratio of its cost per state to the default's (issue 17: <= 1.1), and of
+        the calibrated preset with the default's g0 (seed) in place of its
+        ChialvoSundaresan2013: the share of the excess that is the g0's own
+        arithmetic.  Each figure is the median of 5 repeats, the two models
+        compared interleaved.
         Build and run: core_throughput.sh
 \*---------------------------------------------------------------------------*/
 
@@ -90,6 +93,11 @@ int main()
         benchmarkCore::material(), Effects::all(),
         Closures::select("", "", "", "", "calibrated")
     );
+    const Model calibratedSeedG0
+    (
+        benchmarkCore::material(), Effects::all(),
+        Closures::select("seed", "", "", "", "calibrated")
+    );
 
     const std::size_t n = 1000000;
     std::mt19937_64 random(12345);
@@ -117,6 +125,15 @@ int main()
         full.calibratedShear, full.shear/full.calibratedShear,
         full.calibratedCompressible, full.compressible/full.calibratedCompressible
     );
+    const PresetComparison seedG0 =
+        comparePresets(model, calibratedSeedG0, phi, shearRate, divU, checksum);
+    std::printf
+    (
+        "calibrated preset with the seed g0: cost %.3f x default in simple shear,"
+        " %.3f x with div(u) != 0\n",
+        seedG0.shear/seedG0.calibratedShear,
+        seedG0.compressible/seedG0.calibratedCompressible
+    );
 
     // The same comparison on dense states only, phi uniform in [0.45, 0.64]
     // (the range of issue 17's targets and of dense CFD cells)
@@ -130,6 +147,15 @@ int main()
         " shear, %.3f x with div(u) != 0\n",
         denseStates.shear/denseStates.calibratedShear,
         denseStates.compressible/denseStates.calibratedCompressible
+    );
+    const PresetComparison denseSeedG0 =
+        comparePresets(model, calibratedSeedG0, phi, shearRate, divU, checksum);
+    std::printf
+    (
+        "dense states, calibrated preset with the seed g0: cost %.3f x default in simple"
+        " shear, %.3f x with div(u) != 0\n",
+        denseSeedG0.shear/denseSeedG0.calibratedShear,
+        denseSeedG0.compressible/denseSeedG0.calibratedCompressible
     );
     std::printf("(checksum %.6g)\n", checksum);
     return 0;

@@ -3,13 +3,16 @@
 
 The same case — Debian's fluidisedBed example (30 x 200 = 6000 cells, Δt = 2e-4 s), prepared by
 compliant_spheres.scenes.kinds.fluidised_bed — runs with Debian's own `kineticTheory`
-(`equilibrium on`) and with `compliantSpheres` (the full model and each effects subset),
-alternately (stock, full, subsets, stock, full, … for `--repeats` rounds) so that a change of
+(`equilibrium on`) and with `compliantSpheres` (the full model, the full model with the
+`calibrated` closures of issue 17, and each effects subset), alternately (stock, full,
+calibrated, subsets, stock, full, … for `--repeats` rounds) so that a change of
 machine load hits every variant alike. Reported per variant: the median over the rounds of
 the solver's own CPU time per step (ExecutionTime, first `--skip` steps excluded), of the
 solver's wall time, of the p_rgh GAMG iterations per step (the physics changes the pressure
 solve: a model that makes the pressure solve harder costs time that is not its own), and the
-ratios to the stock model. Target (issue 6): compliantSpheres full model <= 1.05 x stock.
+ratios to the stock model. Targets: compliantSpheres full model <= 1.05 x stock (issue 6); the
+calibrated closures' cost per step is printed as a ratio to the full model's (issue 17 sets its
+target, 1.1 x, per state in the C++ core: benchmarks/core_throughput.sh).
 
 Usage: nice -n 10 .venv/bin/python benchmarks/solver_overhead.py [--steps 60] [--repeats 3] [--out DIR]
 """
@@ -34,14 +37,21 @@ DELTA_T = 2e-4  # s, the example's
 TARGET = 1.05
 
 
-def variants(subsets: bool) -> dict[str, tuple[str, str]]:
-    """Name → (particle model, effects): the stock model, the full model, each effect dropped, none."""
-    chosen = {STOCK: (STOCK, "all"), "compliantSpheres all": ("compliantSpheres", "all")}
+FULL, CALIBRATED = "compliantSpheres all", "compliantSpheres calibrated"
+
+
+def variants(subsets: bool) -> dict[str, tuple[str, str, dict[str, str]]]:
+    """Name → (particle model, effects, coefficients): stock, full, calibrated, each effect dropped, none."""
+    chosen = {
+        STOCK: (STOCK, "all", {}),
+        FULL: ("compliantSpheres", "all", {}),
+        CALIBRATED: ("compliantSpheres", "all", {"closures": "calibrated"}),
+    }
     if subsets:
         for name in EFFECT_NAMES:
             dropped = Effects.all().without(name).spelling()
-            chosen[f"compliantSpheres -{name}"] = ("compliantSpheres", dropped)
-        chosen["compliantSpheres none"] = ("compliantSpheres", "none")
+            chosen[f"compliantSpheres -{name}"] = ("compliantSpheres", dropped, {})
+        chosen["compliantSpheres none"] = ("compliantSpheres", "none", {})
     return chosen
 
 
@@ -116,9 +126,14 @@ def main() -> None:
     end_time = args.steps * DELTA_T
     cases = {
         name: prepare_fluidised_bed(
-            out / folder_name(name), model, effects, end_time=end_time, write_interval=end_time
+            out / folder_name(name),
+            model,
+            effects,
+            end_time=end_time,
+            write_interval=end_time,
+            coefficients=coefficients,
         )
-        for name, (model, effects) in chosen.items()
+        for name, (model, effects, coefficients) in chosen.items()
     }
     runs = []
     with tqdm(total=args.repeats * len(cases), desc="solver overhead", unit="run") as bar:
@@ -145,9 +160,14 @@ def main() -> None:
             f"{r['variant']:34s} {r['cpu_per_step_s']:>10s} {r['cpu_ratio']:>7s} {r['wall_s']:>7s} "
             f"{r['wall_ratio']:>7s} {r['p_rgh_iterations_per_step']:>13s}"
         )
-    full = next(r for r in rows if r["variant"] == "compliantSpheres all")
+    full = next(r for r in rows if r["variant"] == FULL)
     met = float(full["cpu_ratio"]) <= TARGET
     print(f"target: compliantSpheres all <= {TARGET} x {STOCK} per step: {'met' if met else 'MISSED'}")
+    calibrated = next(r for r in rows if r["variant"] == CALIBRATED)
+    print(
+        f"calibrated closures: {float(calibrated['cpu_per_step_s']) / float(full['cpu_per_step_s']):.3f} x"
+        " the full model's CPU per step"
+    )
     print(f"CSV: {out / 'summary.csv'}, {out / 'runs.csv'}")
 
 
