@@ -1,11 +1,11 @@
 #!/bin/sh
-# The DEM points of issue 17's calibration (docs/dem.md "Calibration"): six (e, mu) pairs,
+# The DEM points of issue 17's calibration (docs/dem.md "Calibration"): ten (e, mu) pairs,
 # reduced settings (N = 1000, 3 + 12 units of strain, 6 blocks of 2), one point at a time,
 # serial lmp under nice.  Each pair's points go to results/dem-cal/e<e>_mu<mu>/ (resumable).
-# Phase 5 runs the two validation pairs (e, mu) = (0.8, 0.2), (0.8, 0.4), chosen before any of
-# their points was run and never fitted (docs/dem.md "Validation on new pairs").  Phase 6 runs
-# the second validation set, (0.7, 0.4) and (0.9, 0.2), chosen and run (results unread) before
-# the refit on phases 1-5 was written into both codes.
+# Phase 5 runs (e, mu) = (0.8, 0.2), (0.8, 0.4): the first validation pairs, chosen before any of
+# their points was run; since validated once, they are calibration data.  Phase 6 runs the
+# current validation pairs, (0.7, 0.4) and (0.9, 0.2), chosen and run (results unread) before the
+# refit on phases 1-5 was written into both codes, never fitted (docs/dem.md "Calibration").
 # Usage: tools/dem_calibration_grid.sh [phase ...]   (phases: 1 2 3 4 5 6; default 1-4)
 set -e
 cd "$(dirname "$0")/.."
