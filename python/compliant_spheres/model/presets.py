@@ -28,15 +28,15 @@ class Preset(NamedTuple):
 
 
 CALIBRATED_CONSTANTS = ClosureConstants(  # `compliant-spheres calibrate` (docs/dem-calibration/fit.json)
-    radial_dense=0.7029342513902733,
-    correlation_coefficient=2.0249158060386634,
-    correlation_exponent=1.8719366713040044,
-    correlation_onset=0.4047113019055653,
-    phic_rough=0.5598227080952078,
-    phic_friction=0.3518992541636169,
-    network_ratio_smooth=0.2473097321000399,
-    network_ratio_rough=0.4351971152666506,
-    contact_duration_divisor=3.8619896652577763,
+    radial_dense=0.9012196745637447,
+    correlation_coefficient=1.7435336132296142,
+    correlation_exponent=1.877589719597405,
+    correlation_onset=0.3799089255984439,
+    phic_rough=0.5623230292150382,
+    phic_friction=0.3580548870518256,
+    network_ratio_smooth=0.23986749415367498,
+    network_ratio_rough=0.44207182145075286,
+    contact_duration_divisor=4.078427598035084,
 )
 
 CALIBRATED_FREE = (
@@ -62,7 +62,7 @@ PRESETS: dict[str, Preset] = {
         "MODEL.md",
     ),
     "calibrated": Preset(
-        "ChialvoSundaresan2013",
+        "ChialvoSundaresan2013Dense",
         "JenkinsZhang2002",
         "jammingSaturated",
         "exponential",

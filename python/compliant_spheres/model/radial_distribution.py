@@ -68,6 +68,22 @@ def _chialvo_sundaresan_prime(
     return _carnahan_starling_prime(phi) + dense
 
 
+def _chialvo_sundaresan_dense(
+    phi: np.ndarray, phic: float, constants: ClosureConstants = LITERATURE
+) -> np.ndarray:
+    """c φc²/(φc − φ)^{3/2}: CS2013 eq. 31's divergent term with φ² at φc², for dense flows only."""
+    gap = phic - phi
+    return constants.radial_dense * phic * phic / (gap * np.sqrt(gap))
+
+
+def _chialvo_sundaresan_dense_prime(
+    phi: np.ndarray, phic: float, constants: ClosureConstants = LITERATURE
+) -> np.ndarray:
+    """dg0/dφ of `_chialvo_sundaresan_dense`: (3/2) c φc²/(φc − φ)^{5/2}."""
+    gap = phic - phi
+    return 1.5 * constants.radial_dense * phic * phic / (gap * gap * np.sqrt(gap))
+
+
 RADIAL_DISTRIBUTIONS: dict[str, RadialClosure] = {
     "seed": RadialClosure(
         lambda phi, phic, constants=LITERATURE: SEED_CONTACT_VALUE / (phic - phi),
@@ -81,6 +97,14 @@ RADIAL_DISTRIBUTIONS: dict[str, RadialClosure] = {
         _chialvo_sundaresan,
         _chialvo_sundaresan_prime,
         "Chialvo & Sundaresan 2013, Phys. Fluids 25, 070603, eq. 31",
+    ),
+    # The dense limit of the row above (its Carnahan–Starling part stays finite at φc): g0(0) is
+    # c φc^{1/2}, not 1, as the seed's (eq. 7) is 0.85/φc; it fits the DEM as well as the full row
+    # at the seed's cost (docs/dem.md "Calibration")
+    "ChialvoSundaresan2013Dense": RadialClosure(
+        _chialvo_sundaresan_dense,
+        _chialvo_sundaresan_dense_prime,
+        "Chialvo & Sundaresan 2013, eq. 31, its dense limit c phic^2/(phic - phi)^(3/2)",
     ),
 }
 RADIAL_MODELS: tuple[str, ...] = tuple(RADIAL_DISTRIBUTIONS)

@@ -41,15 +41,15 @@ namespace presetConstants
 inline ClosureConstants calibrated()
 {
     ClosureConstants constants;
-    constants.radialDense = 0.7029342513902733;
-    constants.correlationCoefficient = 2.0249158060386634;
-    constants.correlationExponent = 1.8719366713040044;
-    constants.correlationOnset = 0.4047113019055653;
-    constants.phicRough = 0.5598227080952078;
-    constants.phicFriction = 0.3518992541636169;
-    constants.networkRatioSmooth = 0.2473097321000399;
-    constants.networkRatioRough = 0.4351971152666506;
-    constants.contactDurationDivisor = 3.8619896652577763;
+    constants.radialDense = 0.9012196745637447;
+    constants.correlationCoefficient = 1.7435336132296142;
+    constants.correlationExponent = 1.877589719597405;
+    constants.correlationOnset = 0.3799089255984439;
+    constants.phicRough = 0.5623230292150382;
+    constants.phicFriction = 0.3580548870518256;
+    constants.networkRatioSmooth = 0.23986749415367498;
+    constants.networkRatioRough = 0.44207182145075286;
+    constants.contactDurationDivisor = 4.078427598035084;
     return constants;
 }
 
@@ -64,7 +64,7 @@ const Preset presets[] =
         "ChialvoSunSundaresan2012", "kinetic", ClosureConstants(), "MODEL.md"
     },
     {
-        "calibrated", "ChialvoSundaresan2013", "JenkinsZhang2002",
+        "calibrated", "ChialvoSundaresan2013Dense", "JenkinsZhang2002",
         "jammingSaturated", "exponential", "exponential", presetConstants::calibrated(),
         "fitted to monodisperse LAMMPS DEM (docs/dem.md 'Calibration', issue 17)"
     },

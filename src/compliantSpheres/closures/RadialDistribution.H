@@ -187,6 +187,57 @@ inline void chialvoSundaresan2013Contact
     g0Prime = (2.5 - phi)*inverseSolid4 + dense*(2 + 1.5*phi*inverseGap);
 }
 
+
+//- The dense limit of Chialvo & Sundaresan (2013) eq. 31: its divergent term
+//  with phi^2 held at phic^2, the term's value where it diverges (the
+//  Carnahan-Starling part stays finite there),
+//      g0 = c phic^2/(phic - phi)^(3/2),
+//  c = constants.radialDense, the same constant as the full row's.  A form
+//  for dense flows only (like the seed, eq. 7, the dense limit of the
+//  Torquato row): g0(0) = c phic^(1/2), not 1.  Why it exists: it fits the
+//  DEM as well as the full row (docs/dem.md "Calibration") at the seed's
+//  cost, where the full row costs 15-20 % more per simple-shear state
+inline double chialvoSundaresan2013Dense
+(
+    double phi,
+    double phic,
+    const ClosureConstants& constants = {}
+)
+{
+    const double gap = phic - phi;
+    return constants.radialDense*phic*phic/(gap*std::sqrt(gap));
+}
+
+//- d/dphi [c phic^2 gap^(-3/2)] = (3/2) c phic^2 gap^(-5/2)
+inline double chialvoSundaresan2013DensePrime
+(
+    double phi,
+    double phic,
+    const ClosureConstants& constants = {}
+)
+{
+    const double gap = phic - phi;
+    return 1.5*constants.radialDense*phic*phic/(gap*gap*std::sqrt(gap));
+}
+
+//- Both, with one square root and one division: with a = phic - phi and
+//  r = a^(1/2), q = 1/(a r) = a^(-3/2) and a^(-1) = q r
+inline void chialvoSundaresan2013DenseContact
+(
+    double phi,
+    double phic,
+    const ClosureConstants& constants,
+    double& g0,
+    double& g0Prime
+)
+{
+    const double gap = phic - phi;
+    const double root = std::sqrt(gap);
+    const double q = 1/(gap*root);                                // a^(-3/2)
+    g0 = constants.radialDense*phic*phic*q;
+    g0Prime = 1.5*g0*(q*root);                                    // (3/2) g0/a
+}
+
 } // End namespace radialDistribution
 
 
@@ -212,6 +263,13 @@ const RadialDistributionClosure radialDistributions[] =
         radialDistribution::chialvoSundaresan2013Prime,
         radialDistribution::chialvoSundaresan2013Contact,
         "Chialvo & Sundaresan 2013, Phys. Fluids 25, 070603, eq. 31"
+    },
+    {
+        "ChialvoSundaresan2013Dense",
+        radialDistribution::chialvoSundaresan2013Dense,
+        radialDistribution::chialvoSundaresan2013DensePrime,
+        radialDistribution::chialvoSundaresan2013DenseContact,
+        "Chialvo & Sundaresan 2013, eq. 31, its dense limit c phic^2/(phic - phi)^(3/2)"
     },
 };
 
