@@ -6,7 +6,7 @@
 # their points was run; since validated once, they are calibration data.  Phase 6 runs the
 # current validation pairs, (0.7, 0.4) and (0.9, 0.2), chosen and run (results unread) before the
 # refit on phases 1-5 was written into both codes, never fitted (docs/dem.md "Calibration").
-# Usage: tools/dem_calibration_grid.sh [phase ...]   (phases: 1-7; default 1-4)
+# Usage: tools/dem_calibration_grid.sh [phase ...]   (phases: 1-8; default 1-4)
 set -e
 cd "$(dirname "$0")/.."
 cs=".venv/bin/compliant-spheres"
@@ -22,6 +22,15 @@ validate() {  # the validation grid of one pair: e mu
     grid "$1" "$2" 1e5 0.50,0.56,0.60,0.62
 }
 for phase in ${*:-1 2 3 4}; do
+    if [ "$phase" = 8 ]; then
+        validate 0.8 0.1
+        validate 0.8 0.3
+        validate 0.8 0.5
+        grid 0.8 0.1 1e6 0.58 "--particles 500"
+        grid 0.8 0.3 1e6 0.60 "--particles 500"
+        grid 0.8 0.5 1e6 0.56 "--particles 500"
+        continue
+    fi
     if [ "$phase" = 7 ]; then
         validate 0.7 0.2
         validate 0.9 0.4

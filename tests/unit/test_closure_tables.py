@@ -83,3 +83,22 @@ def test_chialvo_sundaresan_2013_g0() -> None:
     # The dense term diverges as (φc − φ)^{−3/2}: 100 times closer, 1000 times larger
     far, near = (radial_distribution(PHIC - gap, PHIC, "ChialvoSundaresan2013") for gap in (1e-4, 1e-6))
     assert near / far == pytest.approx(1e3, rel=1e-3)
+
+
+def test_chialvo_sundaresan_2013_dense_limit() -> None:
+    """c φc²/(φc − φ)^{3/2}: a known value, CS2013's asymptote at φ → φc, and c φc^{1/2} at φ = 0."""
+    # φ = 0.5, φc = 0.6: 0.58·0.36/0.1^{3/2} = 6.6028358…
+    assert radial_distribution(0.5, 0.6, "ChialvoSundaresan2013Dense") == pytest.approx(
+        0.58 * 0.36 / 0.1**1.5, rel=1e-14
+    )
+    assert 0.58 * 0.36 / 0.1**1.5 == pytest.approx(6.6028358, rel=1e-8)
+    assert radial_distribution(0.0, PHIC, "ChialvoSundaresan2013Dense") == pytest.approx(
+        0.58 * PHIC**0.5, rel=1e-14
+    )
+    # The full row's asymptote: full/dense = (φ/φc)² + g_CS (φc − φ)^{3/2}/(c φc²) → 1 like 1 − 2(φc − φ)/φc
+    gaps = np.array([1e-5, 1e-6, 1e-7])
+    full, dense = (
+        radial_distribution(PHIC - gaps, PHIC, name)
+        for name in ("ChialvoSundaresan2013", "ChialvoSundaresan2013Dense")
+    )
+    np.testing.assert_allclose(full / dense - 1, -2 * gaps / PHIC, rtol=0.1)

@@ -28,15 +28,15 @@ class Preset(NamedTuple):
 
 
 CALIBRATED_CONSTANTS = ClosureConstants(  # `compliant-spheres calibrate` (docs/dem-calibration/fit.json)
-    radial_dense=0.9012196745637447,
-    correlation_coefficient=1.7435336132296142,
-    correlation_exponent=1.877589719597405,
-    correlation_onset=0.3799089255984439,
-    phic_rough=0.5623230292150382,
-    phic_friction=0.3580548870518256,
-    network_ratio_smooth=0.23986749415367498,
-    network_ratio_rough=0.44207182145075286,
-    contact_duration_divisor=4.078427598035084,
+    radial_dense=0.9046542301085718,
+    correlation_coefficient=1.719752708955305,
+    correlation_exponent=1.8880054553379764,
+    correlation_onset=0.37844801210069046,
+    phic_rough=0.564412723931948,
+    phic_friction=0.34331081867222557,
+    network_ratio_smooth=0.2416459979491979,
+    network_ratio_rough=0.43553303480020633,
+    contact_duration_divisor=4.1134903772677305,
 )
 
 CALIBRATED_FREE = (

@@ -41,15 +41,15 @@ namespace presetConstants
 inline ClosureConstants calibrated()
 {
     ClosureConstants constants;
-    constants.radialDense = 0.9012196745637447;
-    constants.correlationCoefficient = 1.7435336132296142;
-    constants.correlationExponent = 1.877589719597405;
-    constants.correlationOnset = 0.3799089255984439;
-    constants.phicRough = 0.5623230292150382;
-    constants.phicFriction = 0.3580548870518256;
-    constants.networkRatioSmooth = 0.23986749415367498;
-    constants.networkRatioRough = 0.44207182145075286;
-    constants.contactDurationDivisor = 4.078427598035084;
+    constants.radialDense = 0.9046542301085718;
+    constants.correlationCoefficient = 1.719752708955305;
+    constants.correlationExponent = 1.8880054553379764;
+    constants.correlationOnset = 0.37844801210069046;
+    constants.phicRough = 0.564412723931948;
+    constants.phicFriction = 0.34331081867222557;
+    constants.networkRatioSmooth = 0.2416459979491979;
+    constants.networkRatioRough = 0.43553303480020633;
+    constants.contactDurationDivisor = 4.1134903772677305;
     return constants;
 }
 
