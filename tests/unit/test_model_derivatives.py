@@ -49,7 +49,9 @@ def test_p_prime_matches_centred_difference(closures: Closures, kappa: float) ->
     for shear, div in ((1.0, 0.0), (3.0, 2.0), (0.5, -4.0)):
         out = model.evaluate(phi, shear, div)
         x = np.sqrt(out.T)
-        step = 1e-6 * phi
+        # A step small against the distance to the kink at φc too (a preset's φc(0.5) may sit
+        # next to a grid point): truncation error ~ (step/gap)² ≈ 1e-8
+        step = 1e-4 * np.minimum(phi, np.abs(model.phic - phi))
         numeric = (
             pressure_at_fixed_temperature(model, phi + step, x, shear)
             - pressure_at_fixed_temperature(model, phi - step, x, shear)
