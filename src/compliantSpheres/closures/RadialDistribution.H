@@ -220,8 +220,10 @@ inline double chialvoSundaresan2013DensePrime
     return 1.5*constants.radialDense*phic*phic/(gap*gap*std::sqrt(gap));
 }
 
-//- Both, with one square root and one division: with a = phic - phi and
-//  r = a^(1/2), q = 1/(a r) = a^(-3/2) and a^(-1) = q r
+//- Both, from a^(1/2) and 1/a, a = phic - phi, independent of each other so
+//  that they overlap: g0 = (c phic^2/a)(r/a).  Why not one division, 1/(a r):
+//  it waits for the root, and that latency costs 4 % of a simple-shear state
+//  (benchmarks/core_throughput.sh, docs/dem.md "Calibration", **Cost**)
 inline void chialvoSundaresan2013DenseContact
 (
     double phi,
@@ -231,11 +233,12 @@ inline void chialvoSundaresan2013DenseContact
     double& g0Prime
 )
 {
+    const double scale = constants.radialDense*phic*phic;
     const double gap = phic - phi;
     const double root = std::sqrt(gap);
-    const double q = 1/(gap*root);                                // a^(-3/2)
-    g0 = constants.radialDense*phic*phic*q;
-    g0Prime = 1.5*g0*(q*root);                                    // (3/2) g0/a
+    const double inverse = 1/gap;
+    g0 = (scale*inverse)*(inverse*root);                          // c phic^2 a^(-3/2)
+    g0Prime = 1.5*g0*inverse;                                     // (3/2) g0/a
 }
 
 } // End namespace radialDistribution
