@@ -78,7 +78,9 @@ inline double cubicRoot
     int& iterations
 )
 {
-    const double curvature = dissipation/upper;               // b/(F sigma u')
+    // 1/k = F sigma u'/b: one division for both P = d/k and Q = c/k, off the
+    // path to the root (5 % of the cubic branches' time, core_solve_profile)
+    const double inverseCurvature = upper/dissipation;        // (F sigma u')/b
     double low = lower;
     double high = upper;
     double x = upper;
@@ -91,9 +93,8 @@ inline double cubicRoot
     //  - d < 0: k x^3 = c + |d| x <= 2 max(c, |d| x) bounds the root by
     //    max((2Q)^(1/3), (2|P|)^(1/2)) from above: Newton from there
     //    decreases monotonically to it, in fewer steps than from upper.
-    const double cubicP = compression/curvature;
-    const double cubicQ = production/curvature;
-    double start = upper;
+    const double cubicP = compression*inverseCurvature;
+    const double cubicQ = production*inverseCurvature;
     if (compression >= 0)
     {
         const double w =
@@ -103,10 +104,8 @@ inline double cubicRoot
         // Accurate to a few ulp (every term positive): no iteration needed
         return std::fmin(std::fmax(cubicQ/(w*w + cubicP/3 + v*v), lower), upper);
     }
-    else
-    {
-        start = std::fmax(std::cbrt(2*cubicQ), std::sqrt(-2*cubicP));
-    }
+    const double start = std::fmax(std::cbrt(2*cubicQ), std::sqrt(-2*cubicP));
+    const double curvature = dissipation/upper;               // k = b/(F sigma u')
     if (start > low && start < x)
     {
         x = start;
