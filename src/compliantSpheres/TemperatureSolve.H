@@ -17,9 +17,10 @@
              cubic g(x) = b x^3/(F sigma u') + d x - c = 0 on the bracket
              (x_q, F sigma u'): g is convex and g(x_q) < 0 < g(F sigma u'), so
              Newton converges to it from a start near the root (the cubic's
-             closed-form root when div(u) >= 0, polished by one step; an
-             upper bound of the root when div(u) < 0, from which Newton
-             decreases monotonically);
+             closed-form root when div(u) >= 0, no step needed; when
+             div(u) < 0 the closed-form root if it is the only real one,
+             polished by Newton, else an upper bound of the root, from which
+             Newton decreases monotonically);
              a step leaving the bracket is replaced by bisection; stop when
              |dx| <= tolerance x or after maxIterations;
           3. simple shear (div(u) = 0) in closed form, T = A B (sigma u')^2;
@@ -90,9 +91,13 @@ inline double cubicRoot
     //    cancellation: x = Q/(w^2 + P/3 + (P/(3w))^2),
     //    w = (Q/2 + sqrt(Q^2/4 + P^3/27))^(1/3), accurate to a few ulp, so
     //    no Newton step follows.
-    //  - d < 0: k x^3 = c + |d| x <= 2 max(c, |d| x) bounds the root by
-    //    max((2Q)^(1/3), (2|P|)^(1/2)) from above: Newton from there
-    //    decreases monotonically to it, in fewer steps than from upper.
+    //  - d < 0 (P < 0) and Q^2/4 + P^3/27 >= 0: one real root, Cardano's
+    //    w - P/(3w), a sum of positive terms; Newton polishes it (one or two
+    //    steps where the upper bound below took six on average).
+    //  - d < 0, three real roots: k x^3 = c + |d| x <= 2 max(c, |d| x)
+    //    bounds the root by max((2Q)^(1/3), (2|P|)^(1/2)) from above: Newton
+    //    from there decreases monotonically to it, in fewer steps than from
+    //    upper.
     const double cubicP = compression*inverseCurvature;
     const double cubicQ = production*inverseCurvature;
     if (compression >= 0)
@@ -104,7 +109,17 @@ inline double cubicRoot
         // Accurate to a few ulp (every term positive): no iteration needed
         return std::fmin(std::fmax(cubicQ/(w*w + cubicP/3 + v*v), lower), upper);
     }
-    const double start = std::fmax(std::cbrt(2*cubicQ), std::sqrt(-2*cubicP));
+    const double discriminant = 0.25*cubicQ*cubicQ + cubicP*cubicP*cubicP/27;
+    double start;                                             // see above
+    if (discriminant >= 0)
+    {
+        const double w = std::cbrt(0.5*cubicQ + std::sqrt(discriminant));
+        start = w - cubicP/(3*w);
+    }
+    else
+    {
+        start = std::fmax(std::cbrt(2*cubicQ), std::sqrt(-2*cubicP));
+    }
     const double curvature = dissipation/upper;               // k = b/(F sigma u')
     if (start > low && start < x)
     {

@@ -102,11 +102,26 @@ def test_solver_iteration_cap_is_honoured() -> None:
     from compliant_spheres.model import SolveControls
 
     model = dimensionless_model(1e5, 0.7, 0.5)
-    # compression (∇·u < 0) takes the Newton path; expansion has a closed form (no iterations)
-    shear, div, factor, bracket = np.array([1.0]), np.array([-0.5]), np.array([5.0]), np.array([30.0])
+    # compression (∇·u < 0) takes the Newton path; expansion has a closed form (no iterations).
+    # At ∇·u = −2 the cubic has three real roots: Newton starts from the upper bound
+    shear, div, factor, bracket = np.array([1.0]), np.array([-2.0]), np.array([5.0]), np.array([30.0])
     capped = solve_fluctuation_velocity(
         model.balance, shear, div, factor, bracket, True, SolveControls(1e-14, 1)
     )
     full = solve_fluctuation_velocity(model.balance, shear, div, factor, bracket, True, SolveControls())
     assert capped.iterations[0] == 1 and full.iterations[0] > 1
     assert capped.x[0] > full.x[0]  # Newton approaches the root from above
+
+
+def test_compression_with_one_real_root_starts_from_cardano() -> None:
+    """∇·u = −0.5: the cubic's only real root in closed form; one Newton step confirms it to 1e-14."""
+    from compliant_spheres.model import SolveControls
+
+    model = dimensionless_model(1e5, 0.7, 0.5)
+    shear, div, factor, bracket = np.array([1.0]), np.array([-0.5]), np.array([5.0]), np.array([30.0])
+    full = solve_fluctuation_velocity(model.balance, shear, div, factor, bracket, True, SolveControls())
+    assert full.iterations[0] <= 2
+    capped = solve_fluctuation_velocity(
+        model.balance, shear, div, factor, bracket, True, SolveControls(1e-14, 1)
+    )
+    np.testing.assert_allclose(capped.x, full.x, rtol=1e-14)  # the start was already the root

@@ -58,8 +58,9 @@ def cubic_root(
     With k = b/upper the cubic is x³ + P x − Q = 0, P = aσ(∇·u)/k, Q = c/k.
     ∇·u ≥ 0: its one real root in closed form (Cardano, every term positive, so accurate
     to a few ulp): x = Q/(w² + P/3 + (P/(3w))²), w = (Q/2 + (Q²/4 + P³/27)^½)^⅓.
-    ∇·u < 0: bracketed Newton from max((2Q)^⅓, (2|P|)^½), an upper bound of the root
-    (k x³ = c + |P|k x ≤ 2 max(…)), so g is convex and positive there and Newton decreases
+    ∇·u < 0: bracketed Newton from Cardano's root w − P/(3w) (a sum of positive terms) where it is
+    the only real one (Q²/4 + P³/27 ≥ 0), else from max((2Q)^⅓, (2|P|)^½), an upper bound of the
+    root (k x³ = c + |P|k x ≤ 2 max(…)), so g is convex and positive there and Newton decreases
     monotonically to the root; the bracket (low, high) is kept, a step leaving it bisected.
     """
     production = coeff.production * coeff.sigma**2 * shear_rate**2
@@ -67,10 +68,12 @@ def cubic_root(
     curvature = coeff.dissipation / upper
     cubic_p, cubic_q = linear / curvature, production / curvature
     expanding = linear >= 0.0
+    discriminant = 0.25 * cubic_q**2 + cubic_p**3 / 27.0
     with np.errstate(invalid="ignore", divide="ignore"):
-        w = np.cbrt(0.5 * cubic_q + np.sqrt(0.25 * cubic_q**2 + cubic_p**3 / 27.0))
+        w = np.cbrt(0.5 * cubic_q + np.sqrt(discriminant))
         closed = cubic_q / (w**2 + cubic_p / 3.0 + (cubic_p / (3.0 * w)) ** 2)
         bound = np.maximum(np.cbrt(2.0 * cubic_q), np.sqrt(-2.0 * cubic_p))
+        bound = np.where(discriminant >= 0.0, w - cubic_p / (3.0 * w), bound)  # one real root: Cardano's
     closed = np.minimum(np.maximum(closed, lower), upper)
     start = np.where((bound > lower) & (bound < upper), bound, upper)
     x = np.where(expanding, closed, start).astype(float)
