@@ -196,7 +196,7 @@ inline void chialvoSundaresan2013Contact
 //  for dense flows only (like the seed, eq. 7, the dense limit of the
 //  Torquato row): g0(0) = c phic^(1/2), not 1.  Why it exists: it fits the
 //  DEM as well as the full row (docs/dem.md "Calibration") at the seed's
-//  cost, where the full row costs 15-20 % more per simple-shear state
+//  cost, where the full row costs 12-21 % more per simple-shear state
 inline double chialvoSundaresan2013Dense
 (
     double phi,
