@@ -80,6 +80,17 @@ PresetComparison comparePresets
     };
 }
 
+
+//- One line: the compared model's cost per state over the default's, both paths
+void printCosts(const char* label, const PresetComparison& c)
+{
+    std::printf
+    (
+        "%s: cost %.3f x default in simple shear, %.3f x with div(u) != 0\n",
+        label, c.shear/c.calibratedShear, c.compressible/c.calibratedCompressible
+    );
+}
+
 } // End anonymous namespace
 
 
@@ -125,37 +136,25 @@ int main()
         full.calibratedShear, full.shear/full.calibratedShear,
         full.calibratedCompressible, full.compressible/full.calibratedCompressible
     );
-    const PresetComparison seedG0 =
-        comparePresets(model, calibratedSeedG0, phi, shearRate, divU, checksum);
-    std::printf
+    printCosts
     (
-        "calibrated preset with the seed g0: cost %.3f x default in simple shear,"
-        " %.3f x with div(u) != 0\n",
-        seedG0.shear/seedG0.calibratedShear,
-        seedG0.compressible/seedG0.calibratedCompressible
+        "calibrated preset with the seed g0",
+        comparePresets(model, calibratedSeedG0, phi, shearRate, divU, checksum)
     );
 
     // The same comparison on dense states only, phi uniform in [0.45, 0.64]
     // (the range of issue 17's targets and of dense CFD cells)
     std::uniform_real_distribution<double> dense(0.45, 0.64);
     for (std::size_t i = 0; i < n; ++i) phi[i] = dense(random);
-    const PresetComparison denseStates =
-        comparePresets(model, calibrated, phi, shearRate, divU, checksum);
-    std::printf
+    printCosts
     (
-        "dense states (0.45 <= phi <= 0.64): calibrated cost %.3f x default in simple"
-        " shear, %.3f x with div(u) != 0\n",
-        denseStates.shear/denseStates.calibratedShear,
-        denseStates.compressible/denseStates.calibratedCompressible
+        "dense states (0.45 <= phi <= 0.64), calibrated preset",
+        comparePresets(model, calibrated, phi, shearRate, divU, checksum)
     );
-    const PresetComparison denseSeedG0 =
-        comparePresets(model, calibratedSeedG0, phi, shearRate, divU, checksum);
-    std::printf
+    printCosts
     (
-        "dense states, calibrated preset with the seed g0: cost %.3f x default in simple"
-        " shear, %.3f x with div(u) != 0\n",
-        denseSeedG0.shear/denseSeedG0.calibratedShear,
-        denseSeedG0.compressible/denseSeedG0.calibratedCompressible
+        "dense states, calibrated preset with the seed g0",
+        comparePresets(model, calibratedSeedG0, phi, shearRate, divU, checksum)
     );
     std::printf("(checksum %.6g)\n", checksum);
     return 0;

@@ -16,43 +16,27 @@ grid() {  # e mu kappas phis [extra]
     nice -n 10 $cs dem-compare --e "$1" --mu "$2" --kappa "$3" --phi "$4" $reduced $5 \
         --out "results/dem-cal/e$1_mu$2" > /dev/null || true
 }
-validate() {  # the validation grid of one pair: e mu
-    grid "$1" "$2" 1e4 0.50,0.54,0.56,0.58,0.60,0.62
-    grid "$1" "$2" 1e3 0.50,0.56,0.60,0.62
-    grid "$1" "$2" 1e5 0.50,0.56,0.60,0.62
+validate() {  # the grid of a set of new pairs, given as triples: e mu phi-at-kappa*-1e6 ...
+    triples="$*"
+    for kappa in 1e4 1e3 1e5 1e6; do
+        set -- $triples
+        while [ $# -ge 3 ]; do
+            case $kappa in
+                1e4) grid "$1" "$2" 1e4 0.50,0.54,0.56,0.58,0.60,0.62 ;;
+                1e6) grid "$1" "$2" 1e6 "$3" "--particles 500" ;;
+                *) grid "$1" "$2" "$kappa" 0.50,0.56,0.60,0.62 ;;
+            esac
+            shift 3
+        done
+    done
 }
 for phase in ${*:-1 2 3 4}; do
-    if [ "$phase" = 8 ]; then
-        validate 0.8 0.1
-        validate 0.8 0.3
-        validate 0.8 0.5
-        grid 0.8 0.1 1e6 0.58 "--particles 500"
-        grid 0.8 0.3 1e6 0.60 "--particles 500"
-        grid 0.8 0.5 1e6 0.56 "--particles 500"
-        continue
-    fi
-    if [ "$phase" = 7 ]; then
-        validate 0.7 0.2
-        validate 0.9 0.4
-        grid 0.7 0.2 1e6 0.58 "--particles 500"
-        grid 0.9 0.4 1e6 0.60 "--particles 500"
-        continue
-    fi
-    if [ "$phase" = 6 ]; then
-        validate 0.7 0.4
-        validate 0.9 0.2
-        grid 0.7 0.4 1e6 0.60 "--particles 500"
-        grid 0.9 0.2 1e6 0.58 "--particles 500"
-        continue
-    fi
-    if [ "$phase" = 5 ]; then
-        for pair in "0.8 0.2" "0.8 0.4"; do
-            validate $pair
-        done
-        grid 0.8 0.2 1e6 0.58 "--particles 500"
-        grid 0.8 0.4 1e6 0.60 "--particles 500"
-        continue
-    fi
+    case $phase in
+        5) validate 0.8 0.2 0.58 0.8 0.4 0.60; continue ;;
+        6) validate 0.7 0.4 0.60 0.9 0.2 0.58; continue ;;
+        7) validate 0.7 0.2 0.58 0.9 0.4 0.60; continue ;;
+        8) validate 0.8 0.1 0.58 0.8 0.3 0.60 0.8 0.5 0.56; continue ;;
+    esac
     for pair in $pairs; do
         e=${pair%,*}; mu=${pair#*,}
         case $phase in
