@@ -298,7 +298,9 @@ def main() -> None:
         help="run nothing: redraw plot and table from OUT/accuracy_cost.csv",
     )
     parser.add_argument(
-        "--quick", action="store_true", help="homogeneous shear only: 2 tolerances, tiny mesh"
+        "--quick",
+        action="store_true",
+        help="homogeneous shear only: the tightest tolerance and one effect dropped, tiny mesh",
     )
     args = parser.parse_args()
     scenes = ["homogeneousShear"] if args.quick else [s.strip() for s in args.scenes.split(",") if s.strip()]

@@ -102,12 +102,19 @@ def homogeneous_runner(scene: Scene, base: Scene) -> Callable[[Path], Run]:
 
 
 def homogeneous_variants(base: Scene, quick: bool = False) -> list[tuple[str, str, Scene, bool]]:
-    """(knob, value, scene, most accurate?) for every knob; quick: two tolerances only."""
+    """(knob, value, scene, most accurate?) for every knob; quick: the tightest tolerance, one effect dropped.
+
+    (Quick used the loosest tolerance as its second point until the T solve started Newton from
+    Cardano's root where the cubic has one real root: the homogeneous-shear states are all such, so
+    a loose tolerance no longer costs accuracy there; a dropped effect does.)
+    """
     model, mesh, numerics = base.model, base.mesh, base.numerics
     if quick:
+        dropped = Effects.all().without("pairDistribution").spelling()
+        tight = replace(base, model=replace(model, tolerance=TOLERANCES[0]))
         return [
-            ("tolerance", f"{t:g}", replace(base, model=replace(model, tolerance=t)), t == TOLERANCES[0])
-            for t in (TOLERANCES[0], TOLERANCES[-1])
+            ("tolerance", f"{TOLERANCES[0]:g}", tight, True),
+            ("effects", "-pairDistribution", replace(base, model=replace(model, effects=dropped)), False),
         ]
     variants = [
         ("tolerance", f"{t:g}", replace(base, model=replace(model, tolerance=t)), t == TOLERANCES[0])

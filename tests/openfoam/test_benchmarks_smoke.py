@@ -21,7 +21,7 @@ from solver_log import seconds_per_step  # noqa: E402
 
 @pytest.fixture(scope="module")
 def study(tmp_path_factory: pytest.TempPathFactory) -> tuple[Path, list[dict[str, str]]]:
-    """The quick study: homogeneous shear at the tightest and the loosest T-solve tolerance."""
+    """The quick study: homogeneous shear at the tightest T-solve tolerance and with an effect dropped."""
     out = tmp_path_factory.mktemp("accuracy_cost")
     accuracy_cost.study(["homogeneousShear"], out, {"homogeneousShear": 1, "fluidisedBed": 1}, quick=True)
     with open(out / "accuracy_cost.csv", newline="") as handle:
@@ -32,18 +32,20 @@ def test_csv_has_the_columns_and_both_points(study: tuple[Path, list[dict[str, s
     """Every documented column, one row per tolerance, the plot and the table written."""
     out, rows = study
     assert tuple(rows[0]) == accuracy_cost.COLUMNS
-    assert [(r["knob"], float(r["value"])) for r in rows] == [("tolerance", 1e-14), ("tolerance", 1e-2)]
+    knobs = [(r["knob"], r["value"]) for r in rows]
+    assert knobs == [("tolerance", "1e-14"), ("effects", "-pairDistribution")]
     assert (out / "accuracy_cost.png").stat().st_size > 0
     assert "| tolerance |" in (out / "accuracy_cost.md").read_text()
 
 
-def test_loose_tolerance_costs_accuracy(study: tuple[Path, list[dict[str, str]]]) -> None:
-    """The tight solve agrees with the exact reference; the loose one is measurably worse."""
+def test_the_error_separates_the_exact_run_from_a_coarser_model(
+    study: tuple[Path, list[dict[str, str]]],
+) -> None:
+    """The tight solve agrees with the exact reference; without pairDistribution (J = 1) it is off by ~0.1."""
     _, rows = study
-    tight, loose = (float(r["error"]) for r in rows)
+    tight, dropped = (float(r["error"]) for r in rows)
     assert tight < 1e-8
-    assert loose >= tight
-    assert loose > 1e-8
+    assert 0.05 < dropped < 0.5  # 0.12 in docs/performance.md's full study
 
 
 def test_solver_log_per_step_time(study: tuple[Path, list[dict[str, str]]]) -> None:
