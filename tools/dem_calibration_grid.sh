@@ -6,7 +6,9 @@
 # their points was run; since validated once, they are calibration data.  Phase 6 runs the
 # current validation pairs, (0.7, 0.4) and (0.9, 0.2), chosen and run (results unread) before the
 # refit on phases 1-5 was written into both codes, never fitted (docs/dem.md "Calibration").
-# Usage: tools/dem_calibration_grid.sh [phase ...]   (phases: 1-8; default 1-4)
+# Phases 7 and 8 validated the next two refits the same way; phase 9 validates the network onset
+# closure, on pairs off the 0.1 grid (all of its interior pairs are calibration data by now).
+# Usage: tools/dem_calibration_grid.sh [phase ...]   (phases: 1-9; default 1-4)
 set -e
 cd "$(dirname "$0")/.."
 cs=".venv/bin/compliant-spheres"
@@ -36,6 +38,7 @@ for phase in ${*:-1 2 3 4}; do
         6) validate 0.7 0.4 0.60 0.9 0.2 0.58; continue ;;
         7) validate 0.7 0.2 0.58 0.9 0.4 0.60; continue ;;
         8) validate 0.8 0.1 0.58 0.8 0.3 0.60 0.8 0.5 0.56; continue ;;
+        9) validate 0.75 0.15 0.58 0.85 0.25 0.60 0.75 0.45 0.56; continue ;;
     esac
     for pair in $pairs; do
         e=${pair%,*}; mu=${pair#*,}

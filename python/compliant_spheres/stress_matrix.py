@@ -21,6 +21,7 @@ from .model import (
     CORRELATION_MODELS,
     EFFECT_NAMES,
     NETWORK_MODELS,
+    ONSET_MODELS,
     PHIC_MODELS,
     PRESET_NAMES,
     RADIAL_MODELS,
@@ -38,18 +39,19 @@ FRICTIONS = (0.0, 0.1, 0.5, 2.0)  # φc(μ) = 0.634, 0.613, 0.587, 0.581
 SHEAR_RATES = (0.0, 1e-12, 1e-6, 1e-2, 1.0, 1e2, 1e4)
 DIVERGENCES = (0.0, 1e-3, 10.0, -1e-3, -10.0)
 # Closure sets as the CSV contract names them: (radial, restitution, correlation, critical, preset,
-# network), "" = the preset's (the first preset: MODEL.md's closures). Every pair of the first two
+# network, onset), "" = the preset's (the first preset: MODEL.md's closures). Every pair of the first two
 # tables; each other row of the other families; each other preset.
-CLOSURE_COLUMNS = ("radial", "restitution", "correlation", "critical", "preset", "network")
-CLOSURES: tuple[tuple[str, str, str, str, str, str], ...] = (
+CLOSURE_COLUMNS = ("radial", "restitution", "correlation", "critical", "preset", "network", "onset")
+CLOSURES: tuple[tuple[str, str, str, str, str, str, str], ...] = (
     *(
-        (radial, restitution, "", "", "", "")
+        (radial, restitution, "", "", "", "", "")
         for radial, restitution in itertools.product(RADIAL_MODELS, RESTITUTION_MODELS)
     ),
-    *(("", "", correlation, "", "", "") for correlation in CORRELATION_MODELS[1:]),
-    *(("", "", "", critical, "", "") for critical in PHIC_MODELS[1:]),
-    *(("", "", "", "", preset, "") for preset in PRESET_NAMES[1:]),
-    *(("", "", "", "", "", network) for network in NETWORK_MODELS[1:]),
+    *(("", "", correlation, "", "", "", "") for correlation in CORRELATION_MODELS[1:]),
+    *(("", "", "", critical, "", "", "") for critical in PHIC_MODELS[1:]),
+    *(("", "", "", "", preset, "", "") for preset in PRESET_NAMES[1:]),
+    *(("", "", "", "", "", network, "") for network in NETWORK_MODELS[1:]),
+    *(("", "", "", "", "", "", onset) for onset in ONSET_MODELS[1:]),
 )
 RCP_GAP = 1e-4
 NU_MAX = 1e3  # the OpenFOAM model's default cap, applied in the matrix so capped states are counted
@@ -105,9 +107,9 @@ class MatrixModel:
 
 
 def closures_of(names: tuple[str, ...]) -> Closures:
-    """The Closures of one CLOSURES entry (radial, restitution, correlation, critical, preset, network)."""
-    radial, restitution, correlation, critical, preset, network = names
-    return Closures.of_preset(preset, radial, restitution, correlation, critical, network)
+    """The Closures of one CLOSURES entry (its names in CLOSURE_COLUMNS' order)."""
+    radial, restitution, correlation, critical, preset, network, onset = names
+    return Closures.of_preset(preset, radial, restitution, correlation, critical, network, onset)
 
 
 def models() -> Iterator[MatrixModel]:

@@ -41,6 +41,7 @@ INPUT_COLUMNS: tuple[str, ...] = (
     "critical",
     "preset",  # empty: the default closures (MODEL.md); it sets the closures above unless they are given
     "network",  # appended after preset: the columns before it keep their order and meaning
+    "onset",  # appended after network, likewise
 )
 REQUIRED_COLUMNS: tuple[str, ...] = ("phi", "shear_rate", "rho_p", "sigma", "e", "mu")
 OUTPUT_COLUMNS: tuple[str, ...] = (
@@ -88,7 +89,7 @@ def _model_key(row: dict[str, str]) -> tuple:
         (row.get("effects") or "all").strip() or "all",
         *(
             (row.get(name) or "").strip()
-            for name in ("preset", "radial", "restitution", "correlation", "critical", "network")
+            for name in ("preset", "radial", "restitution", "correlation", "critical", "network", "onset")
         ),
     )
 

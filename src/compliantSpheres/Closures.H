@@ -3,7 +3,7 @@
         The selected closure of each family (the tables in closures/ and
         CriticalVolumeFraction.H): the radial distribution at contact, the
         effective restitution, the correlation length, the critical
-        volume fraction and the contact-network stress ratio, and the
+        volume fraction, the contact-network stress ratio and onset, and the
         constants of the parametrised ones.
         Default-constructed, each is its table's first row (MODEL.md's
         closures, the literature's constants); select() starts from a
@@ -18,6 +18,7 @@
 #include "closures/ClosureConstants.H"
 #include "closures/CorrelationLength.H"
 #include "closures/EffectiveRestitution.H"
+#include "closures/NetworkOnset.H"
 #include "closures/NetworkStressRatio.H"
 #include "closures/Presets.H"
 #include "closures/RadialDistribution.H"
@@ -36,6 +37,7 @@ struct Closures
     const CorrelationLengthClosure* correlation = &correlationLengths[0];
     const CriticalVolumeFractionClosure* critical = &criticalVolumeFractions[0];
     const NetworkStressRatioClosure* network = &networkStressRatios[0];
+    const NetworkOnsetClosure* onset = &networkOnsets[0];
     ClosureConstants constants;
 
     //- By name: the preset's closures and constants (empty: the first
@@ -47,7 +49,8 @@ struct Closures
         const std::string& correlationName = "",
         const std::string& criticalName = "",
         const std::string& presetName = "",
-        const std::string& networkName = ""
+        const std::string& networkName = "",
+        const std::string& onsetName = ""
     )
     {
         const Preset& preset =
@@ -80,6 +83,11 @@ struct Closures
             networkStressRatios, networkStressRatioKeyword,
             networkName.empty() ? preset.network : networkName
         );
+        closures.onset = &selectClosure
+        (
+            networkOnsets, networkOnsetKeyword,
+            onsetName.empty() ? preset.onset : onsetName
+        );
         closures.constants = preset.constants;
         return closures;
     }
@@ -108,6 +116,7 @@ struct Closures
             criticalVolumeFractionKeyword, criticalVolumeFractions
         );
         require(network != nullptr, networkStressRatioKeyword, networkStressRatios);
+        require(onset != nullptr, networkOnsetKeyword, networkOnsets);
         constants.check();
     }
 

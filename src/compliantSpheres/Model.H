@@ -364,15 +364,7 @@ public:
             if (dense && compliant)
             {
                 result.regime = Regime::jammed;
-                stresses = jammedStresses
-                (
-                    stress_, phi, shearRate, x, fluctuationRatio
-                );
-                if (!stress_.kineticNetwork && stresses.p > 0)
-                {
-                    // (eta p_coll + mu_el p_el)/p: the network's own ratio
-                    result.ratio = stresses.s/stresses.p;
-                }
+                stresses = jammedStresses(stress_, phi, shearRate, x);
             }
             else
             {
@@ -393,6 +385,37 @@ public:
                 (
                     stress_, phi, shearRate, x, g0, g0Prime
                 );
+            }
+
+            // The contact network (closures/NetworkOnset.H): the sharp
+            // onset's compaction is phi - phic where jammed, 0 below phic
+            const bool jammed = result.regime == Regime::jammed;
+            double compaction = 0;
+            double compactionSlope = 0;
+            if (closures_.onset->compaction)
+            {
+                compaction = closures_.onset->compaction
+                (
+                    phi - phic_, closures_.constants.networkOnsetWidth, compactionSlope
+                );
+            }
+            else if (jammed)
+            {
+                compaction = phi - phic_;
+                compactionSlope = 1;
+            }
+            if (jammed || compactionSlope > 0)
+            {
+                addNetworkStresses
+                (
+                    stress_, phi, shearRate, x, fluctuationRatio, compaction,
+                    compactionSlope, stresses
+                );
+                if (!stress_.kineticNetwork && stresses.p > 0)
+                {
+                    // (eta p_coll + mu_el p_el)/p: the network's own ratio
+                    result.ratio = stresses.s/stresses.p;
+                }
             }
             result.p = stresses.p;
             result.s = stresses.s;

@@ -14,7 +14,9 @@
             s = (J/15) rhoP phic sigma^2 u'/tauc + c_eta r p_el   (kinetic)
               or ... + mu_el p_el with a network stress ratio mu_el
               (closures/NetworkStressRatio.H)
-            p_el = (pi/8) E (phi - phic) with contactNetwork, else 0
+          contact network (contactNetwork, either regime)
+            p_el = (pi/8) E c, c = phi - phic above phic (eq. 44) or the
+              compaction of a network onset (closures/NetworkOnset.H)
             c_eta = 4J/(5 sqrt(pi)(1+eps)), r = sigma u'/x  (eq. 46, [choice] 1+eps)
           dissipation rate (MODEL.md "Stresses and dissipation")
             Gamma = (1/2) rhoP phi  (1 - eps^2)(sigma/L) T f      collisional
@@ -142,44 +144,62 @@ inline Stresses collisionalStresses
 }
 
 
-//- phic <= phi, compliant spheres (eqs. 44-47).  r = sigma u'/x (its
-//  simple-shear limit where x = 0); nu = s/(rhoP phi u') =
-//  (J/15) phic sigma^2/(phi tauc) + c_eta (sigma/x) p_el/(rhoP phi), the
-//  second term +inf at x = 0 with p_el > 0 (a yield stress).
+//- phic <= phi, compliant spheres: the collisional parts of eqs. 44-47
+//  (addNetworkStresses adds the contact network's); nu = s/(rhoP phi u') =
+//  (J/15) phic sigma^2/(phi tauc)
 inline Stresses jammedStresses
 (
     const StressCoefficients& c,
     double phi,
     double shearRate,
-    double fluctuationVelocity,
-    double fluctuationRatio
+    double fluctuationVelocity
 )
 {
-    const double elasticPressure = c.elasticModulus*(phi - c.phic);   // (pi/8) E (phi - phic)
-
     Stresses stresses;
-    stresses.p = c.jammedPressure*fluctuationVelocity + elasticPressure;  // eq. 44
+    stresses.p = c.jammedPressure*fluctuationVelocity;                // eq. 44
+    stresses.s = c.jammedShear*shearRate;                             // eq. 45
+    stresses.collisionFrequency = c.jammedFrequency;                  // 1/tauc
+    stresses.pPrime = 0;
+    stresses.nu = c.jammedViscosity/phi;
+    return stresses;
+}
+
+//- The contact network's elastic stresses, either regime (the
+//  contactNetwork effect): p_el = (pi/8) E c with the network's compaction
+//  c and its slope dc/dphi (closures/NetworkOnset.H; c = phi - phic above
+//  phic in eq. 44), s_el = eta p_el with eta = c_eta r, r = sigma u'/x
+//  (eq. 46; its simple-shear limit where x = 0) or mu_el p_el, pPrime
+//  gains (pi/8) E dc/dphi, and nu gains s_el/(rhoP phi u') =
+//  c_eta (sigma/x) p_el/(rhoP phi) (kinetic) or mu_el p_el/(rhoP phi u'),
+//  +inf where its rate vanishes (a yield stress)
+inline void addNetworkStresses
+(
+    const StressCoefficients& c,
+    double phi,
+    double shearRate,
+    double fluctuationVelocity,
+    double fluctuationRatio,
+    double compaction,
+    double compactionSlope,
+    Stresses& stresses
+)
+{
+    const double elasticPressure = c.elasticModulus*compaction;       // (pi/8) E c
+    stresses.p += elasticPressure;                                    // eq. 44
     const double networkRatio =
         c.kineticNetwork ? c.stressRatio*fluctuationRatio : c.networkRatio;
-    stresses.s =
-        c.jammedShear*shearRate + networkRatio*elasticPressure;      // eqs. 45-46
-    stresses.collisionFrequency = c.jammedFrequency;                  // 1/tauc
-    stresses.pPrime = c.elasticModulus;
+    stresses.s += networkRatio*elasticPressure;                       // eqs. 45-46
+    stresses.pPrime += c.elasticModulus*compactionSlope;
 
-    // s_el/(rhoP phi u'): c_eta (sigma/x) p_el/(rhoP phi) (kinetic), or
-    // mu_el p_el/(rhoP phi u'); +inf where its rate vanishes
-    double yieldViscosity = 0;
     if (elasticPressure > 0)
     {
         const double rate = c.kineticNetwork ? fluctuationVelocity : shearRate;
-        yieldViscosity =
+        stresses.nu +=
             rate > 0
           ? (c.kineticNetwork ? c.stressRatio*c.sigma : c.networkRatio)/rate
            *elasticPressure/(c.rhoP*phi)
           : std::numeric_limits<double>::infinity();
     }
-    stresses.nu = c.jammedViscosity/phi + yieldViscosity;
-    return stresses;
 }
 
 //- Gamma, both regimes: (1/2) rhoP (1 - eps^2) phiShare (sigma/L) T f, with

@@ -8,6 +8,7 @@ import numpy as np
 import pytest
 
 from compliant_spheres.model import (
+    ONSET_MODELS,
     PRESET_NAMES,
     RADIAL_MODELS,
     RESTITUTION_MODELS,
@@ -19,24 +20,28 @@ from compliant_spheres.model.temperature_solve import solve_fluctuation_velocity
 
 CLOSURES = [Closures(r, e) for r, e in itertools.product(RADIAL_MODELS, RESTITUTION_MODELS)]
 CLOSURES += [Closures.of_preset(name) for name in PRESET_NAMES[1:]]  # with the presets' constants
+CLOSURES += [Closures(onset=onset) for onset in ONSET_MODELS[1:]]
 
 
 def pressure_at_fixed_temperature(model, phi: np.ndarray, x: np.ndarray, shear: float) -> np.ndarray:
     """p(φ) with T^½ = x held fixed: the model's stresses without its T solve."""
+    from compliant_spheres.model.network_onset import network_compaction
     from compliant_spheres.model.radial_distribution import radial_distribution, radial_distribution_prime
     from compliant_spheres.model.stresses import collisional_stresses, jammed_stresses
 
     shear_rate = np.full_like(phi, shear)
-    jammed = phi >= model.phic
+    jammed = (phi >= model.phic) & model.effects.compliance
     safe = np.where(jammed, 0.0, phi)
     closures = model.closures
     g0 = radial_distribution(safe, model.phic, closures.radial, closures.constants)
     g0p = radial_distribution_prime(safe, model.phic, closures.radial, closures.constants)
     p = collisional_stresses(model.stress, phi, shear_rate, x, g0, g0p).p
     if model.effects.compliance:
-        ratio = shear * model.material.sigma / x
-        p = np.where(jammed, jammed_stresses(model.stress, phi, shear_rate, x, ratio).p, p)
-    return p
+        p = np.where(jammed, jammed_stresses(model.stress, phi, shear_rate, x).p, p)
+    compaction, _ = network_compaction(
+        phi - model.phic, jammed, closures.onset, closures.constants.network_onset_width
+    )
+    return p + model.stress.elastic_modulus * compaction  # p_el = (π/8) E c
 
 
 @pytest.mark.parametrize(("closures", "kappa"), list(itertools.product(CLOSURES, [1e1, 1e4, 1e8, 1e11])))

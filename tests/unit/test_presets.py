@@ -36,6 +36,7 @@ from compliant_spheres.model import (
     dimensionless_model,
 )
 from compliant_spheres.model.critical_volume_fraction import critical_volume_fraction
+from compliant_spheres.model.network_onset import network_compaction
 from compliant_spheres.model.network_stress_ratio import network_stress_ratio
 from compliant_spheres.model.radial_distribution import RADIAL_DISTRIBUTIONS, radial_distribution
 from compliant_spheres.scenes import scene_from_dict
@@ -164,11 +165,14 @@ def test_exponential_network_carries_its_own_ratio_above_phic() -> None:
         phic = new.phic
         phi = np.array([0.5, phic - 1e-9, phic, 0.62, 0.63])
         a, b = old.evaluate(phi, 1.0), new.evaluate(phi, 1.0)
-        elastic = kappa * np.maximum(phi - phic, 0.0) / 2  # p_el* = κ*(φ − φc)/2 (MODEL.md)
+        compaction, _ = network_compaction(
+            phi - phic, phi >= phic, network.onset, CALIBRATED.network_onset_width
+        )
+        elastic = kappa * compaction / 2  # p_el* = κ* c/2 (MODEL.md: c = φ − φc)
         np.testing.assert_array_equal(b.p, a.p)
         np.testing.assert_allclose(b.s, a.s + (mu_el - a.ratio) * elastic, rtol=1e-13)
         np.testing.assert_allclose(b.ratio, b.s / b.p, rtol=1e-15)
-        assert b.s[2] == pytest.approx(b.s[1], rel=1e-6)  # continuous at φc (p_el = 0 there)
+        assert b.s[2] == pytest.approx(b.s[1], rel=1e-6)  # continuous at φc
     assert float(b.ratio[-1]) == pytest.approx(mu_el, rel=1e-3)  # κ* = 1e9: the network's ratio
 
 

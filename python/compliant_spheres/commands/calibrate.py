@@ -29,6 +29,7 @@ def register(commands: argparse._SubParsersAction) -> None:
         "--radial", default="", help="replace the preset's radial distribution (a structure to try)"
     )
     parser.add_argument("--network", default="", help="replace the preset's network stress ratio (likewise)")
+    parser.add_argument("--onset", default="", help="replace the preset's network onset (likewise)")
     parser.add_argument(
         "--cross-validate",
         action="store_true",
@@ -50,9 +51,9 @@ def handle(args: argparse.Namespace) -> int:
     check_preset(args.preset)
     pairs = cal.parse_pairs(args.hold_out)
     # a structure to try: the preset with a family replaced (else the preset by name)
-    overridden = args.radial or args.network
+    overridden = args.radial or args.network or args.onset
     model = (
-        Closures.of_preset(args.preset, radial=args.radial, network=args.network)
+        Closures.of_preset(args.preset, radial=args.radial, network=args.network, onset=args.onset)
         if overridden
         else args.preset
     )

@@ -13,6 +13,7 @@ import numpy as np
 from ..model import (
     CORRELATION_MODELS,
     NETWORK_MODELS,
+    ONSET_MODELS,
     PHIC_MODELS,
     PRESET_NAMES,
     RADIAL_MODELS,
@@ -58,6 +59,9 @@ def register(commands: argparse._SubParsersAction) -> None:
     parser.add_argument("--critical", default="", choices=PHIC_MODELS, help="critical volume fraction")
     parser.add_argument(
         "--network", default="", choices=NETWORK_MODELS, help="stress ratio of the contact network above phic"
+    )
+    parser.add_argument(
+        "--onset", default="", choices=ONSET_MODELS, help="onset of the contact network at phic"
     )
     parser.add_argument("--json", action="store_true", help="print JSON instead of a table")
     parser.set_defaults(handler=handle)
@@ -105,6 +109,7 @@ def handle(args: argparse.Namespace) -> int:
         args.correlation,
         args.critical,
         args.network,
+        args.onset,
     )
     if not args.effects.strip():
         raise ValueError("--effects = '' names no effect; admissible: all, none or names joined by +")

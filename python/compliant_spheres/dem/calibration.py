@@ -53,6 +53,7 @@ FREE_CONSTANTS: dict[str, tuple[float, float, float]] = {
     "network_ratio_smooth": (0.0, 0.5, 0.1),
     "network_ratio_rough": (0.05, 1.0, 0.4),
     "contact_duration_divisor": (0.5, 20.0, 5.0),
+    "network_onset_width": (1e-4, 0.05, 0.01),
 }
 RATIO_WEIGHT = 4.0
 # The targets of issue 17 (held-out points, 0.50 <= phi <= 0.62, kappa* >= 1e3)

@@ -7,6 +7,7 @@ from .critical_volume_fraction import PHIC_CLOSURES, PHIC_MODELS, critical_volum
 from .effective_restitution import RESTITUTION_CLOSURES, RESTITUTION_MODELS, effective_restitution
 from .effects import EFFECT_NAMES, Effects
 from .material import Material
+from .network_onset import NETWORK_ONSETS, ONSET_MODELS
 from .network_stress_ratio import NETWORK_MODELS, NETWORK_STRESS_RATIOS
 from .pair_correction import pair_correction
 from .presets import PRESET_NAMES, PRESETS
@@ -19,7 +20,9 @@ __all__ = [
     "CORRELATION_MODELS",
     "EFFECT_NAMES",
     "NETWORK_MODELS",
+    "NETWORK_ONSETS",
     "NETWORK_STRESS_RATIOS",
+    "ONSET_MODELS",
     "PHIC_CLOSURES",
     "PHIC_MODELS",
     "PRESETS",

@@ -11,6 +11,9 @@ from dataclasses import dataclass, fields
 
 from .errors import out_of_range
 
+# constants whose lower bound is excluded
+OPEN_BELOW = ("phic_rough", "phic_friction", "contact_duration_divisor", "network_onset_width")
+
 
 @dataclass(frozen=True)
 class ClosureConstants:
@@ -26,6 +29,7 @@ class ClosureConstants:
     network_ratio_smooth: float = 0.1  # μ0 of μ_el = μ∞ + (μ0 − μ∞) exp(−μ/μφ) (Peyneau & Roux 2008: ≈ 0.1)
     network_ratio_rough: float = 0.4  # μ∞ of the same (a round value; fitted to DEM in issue 17)
     contact_duration_divisor: float = 5.0  # d of τc = (σ/d)(ρp/E)^½ (MODEL.md, eq. 38: 5)
+    network_onset_width: float = 0.01  # w of the `smoothstep` network onset over φc ± w (a round value)
 
     def __post_init__(self) -> None:
         """Each constant must be finite and in its admissible range."""
@@ -40,12 +44,13 @@ class ClosureConstants:
             "network_ratio_smooth": (0.0, math.inf, "network_ratio_smooth >= 0"),
             "network_ratio_rough": (0.0, math.inf, "network_ratio_rough >= 0"),
             "contact_duration_divisor": (0.0, math.inf, "contact_duration_divisor > 0"),
+            "network_onset_width": (0.0, 0.1, "0 < network_onset_width <= 0.1"),
         }
         for field in fields(self):
             low, high, text = ranges[field.name]
             value = getattr(self, field.name)
             inside = math.isfinite(value) and low <= value <= high
-            if field.name in ("phic_rough", "phic_friction", "contact_duration_divisor"):
+            if field.name in OPEN_BELOW:
                 inside = inside and value > low
             if field.name == "correlation_onset":
                 inside = inside and value < high

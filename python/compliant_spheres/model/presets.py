@@ -22,21 +22,23 @@ class Preset(NamedTuple):
     correlation: str
     critical: str
     network: str
+    onset: str
     constants: ClosureConstants
     source: str
     free: tuple[str, ...] = ()  # the constants `compliant-spheres calibrate` fits for this preset
 
 
 CALIBRATED_CONSTANTS = ClosureConstants(  # `compliant-spheres calibrate` (docs/dem-calibration/fit.json)
-    radial_dense=0.9046542301085718,
-    correlation_coefficient=1.719752708955305,
-    correlation_exponent=1.8880054553379764,
-    correlation_onset=0.37844801210069046,
-    phic_rough=0.564412723931948,
-    phic_friction=0.34331081867222557,
-    network_ratio_smooth=0.2416459979491979,
-    network_ratio_rough=0.43553303480020633,
-    contact_duration_divisor=4.1134903772677305,
+    radial_dense=0.9349110919650989,
+    correlation_coefficient=1.456190430515936,
+    correlation_exponent=1.8133208515742338,
+    correlation_onset=0.36207531320064823,
+    phic_rough=0.5543262569257765,
+    phic_friction=0.44243801348774614,
+    network_ratio_smooth=0.25819611560217814,
+    network_ratio_rough=0.4550294087402101,
+    contact_duration_divisor=3.8217001472991825,
+    network_onset_width=0.019627921145079382,
 )
 
 CALIBRATED_FREE = (
@@ -49,6 +51,7 @@ CALIBRATED_FREE = (
     "network_ratio_smooth",
     "network_ratio_rough",
     "contact_duration_divisor",
+    "network_onset_width",
 )
 
 PRESETS: dict[str, Preset] = {
@@ -58,6 +61,7 @@ PRESETS: dict[str, Preset] = {
         "BerziVescovi2015",
         "ChialvoSunSundaresan2012",
         "kinetic",
+        "sharp",
         LITERATURE,
         "MODEL.md",
     ),
@@ -67,6 +71,7 @@ PRESETS: dict[str, Preset] = {
         "jammingSaturated",
         "exponential",
         "exponential",
+        "smoothstep",
         CALIBRATED_CONSTANTS,
         "fitted to monodisperse LAMMPS DEM (docs/dem.md 'Calibration', issue 17)",
         CALIBRATED_FREE,

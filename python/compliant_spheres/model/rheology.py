@@ -23,6 +23,7 @@ from .effective_restitution import check_restitution_model, effective_restitutio
 from .effects import Effects
 from .errors import out_of_range
 from .material import Material
+from .network_onset import check_onset_model, network_compaction, network_onset_phi
 from .network_stress_ratio import check_network_model, network_stress_ratio
 from .pair_correction import pair_correction
 from .presets import DEFAULT_PRESET, PRESETS, check_preset
@@ -32,7 +33,14 @@ from .radial_distribution import (
     radial_distribution_prime,
 )
 from .result import Result
-from .stresses import SQRT_PI, StressCoefficients, collisional_stresses, dissipation_rate, jammed_stresses
+from .stresses import (
+    SQRT_PI,
+    StressCoefficients,
+    collisional_stresses,
+    dissipation_rate,
+    jammed_stresses,
+    network_stresses,
+)
 from .temperature_solve import BalanceCoefficients, solve_fluctuation_velocity
 
 _DEFAULT = PRESETS[DEFAULT_PRESET]
@@ -47,6 +55,7 @@ class Closures:
     correlation: str = _DEFAULT.correlation
     critical: str = _DEFAULT.critical
     network: str = _DEFAULT.network
+    onset: str = _DEFAULT.onset
     constants: ClosureConstants = _DEFAULT.constants
 
     def __post_init__(self) -> None:
@@ -56,6 +65,7 @@ class Closures:
         check_correlation_model(self.correlation)
         check_phic_model(self.critical)
         check_network_model(self.network)
+        check_onset_model(self.onset)
 
     @classmethod
     def of_preset(
@@ -66,6 +76,7 @@ class Closures:
         correlation: str = "",
         critical: str = "",
         network: str = "",
+        onset: str = "",
     ) -> Closures:
         """The preset's closures and constants (empty: `default`), each family overridden if named."""
         chosen = PRESETS[check_preset(preset or DEFAULT_PRESET)]
@@ -75,6 +86,7 @@ class Closures:
             correlation or chosen.correlation,
             critical or chosen.critical,
             network or chosen.network,
+            onset or chosen.onset,
             chosen.constants,
         )
 
@@ -109,6 +121,8 @@ class CompliantSpheres:
         )
         # μ_el of the contact network's stresses (None: the kinetic η of MODEL.md eq. 46)
         self.network_ratio = network_stress_ratio(m.mu, fx.friction, self.closures.network, k)
+        # below this φ the contact network carries nothing (φc with MODEL.md's sharp onset)
+        self.network_onset_phi = network_onset_phi(self.phic, self.closures.onset, k.network_onset_width)
         self.temperature_coefficient = temperature_coefficient(self.pair_correction, self.epsilon)
         self.balance = BalanceCoefficients(
             production=self.pair_correction / 15.0,
@@ -172,9 +186,16 @@ class CompliantSpheres:
         g0_prime = radial_distribution_prime(phi_safe, self.phic, closures.radial, closures.constants)
         out = collisional_stresses(self.stress, phi, shear_rate, x, g0, g0_prime)
         if np.any(jammed):
-            jam = jammed_stresses(self.stress, phi, shear_rate, x, fluctuation_ratio, self.network_ratio)
+            jam = jammed_stresses(self.stress, phi, shear_rate, x)
             for name in ("p", "s", "collision_frequency", "p_prime", "nu"):
                 setattr(out, name, np.where(jammed, getattr(jam, name), getattr(out, name)))
+        compaction = network_compaction(
+            phi - self.phic, jammed, closures.onset, closures.constants.network_onset_width
+        )
+        networked = (compaction[1] > 0.0) & ~inadmissible  # where the network carries load
+        out = network_stresses(
+            self.stress, out, phi, shear_rate, x, fluctuation_ratio, compaction, self.network_ratio
+        )
         nu, nu_capped = out.nu, np.zeros_like(above)
         if lim.nu_max is not None:
             nu_capped = nu > lim.nu_max
@@ -182,8 +203,8 @@ class CompliantSpheres:
         ratio = self.stress.stress_ratio_factor * fluctuation_ratio  # s/p = η in every regime (kinetic)
         if self.network_ratio is not None:
             with np.errstate(divide="ignore", invalid="ignore"):
-                # the network's own μ_el: s/p = (η p_coll + μ_el p_el)/p above φc
-                ratio = np.where(jammed & (out.p > 0.0), out.s / out.p, ratio)
+                # the network's own μ_el: s/p = (η p_coll + μ_el p_el)/p where it carries load
+                ratio = np.where((jammed | networked) & (out.p > 0.0), out.s / out.p, ratio)
         temperature = x**2
         gamma = dissipation_rate(
             self.stress, np.where(jammed, self.phic, phi), length, temperature, out.collision_frequency

@@ -70,35 +70,52 @@ def jammed_stresses(
     phi: np.ndarray,
     shear_rate: np.ndarray,
     x: np.ndarray,
+) -> Stresses:
+    """φ ≥ φc, compliant spheres: the collisional parts of eqs. 44–47 (network_stresses adds p_el)."""
+    tau = c.contact_duration
+    p = c.rho_p * c.phic * (1.0 + c.epsilon) * SQRT_PI / 12.0 * c.sigma * x / tau
+    s = c.pair_correction / 15.0 * c.rho_p * c.phic * c.sigma**2 * shear_rate / tau
+    frequency = np.full_like(p, 1.0 / tau)
+    with np.errstate(divide="ignore"):  # evaluated for the whole batch, kept only where φ ≥ φc > 0
+        nu = c.pair_correction / 15.0 * c.phic * c.sigma**2 / (phi * tau)
+    return Stresses(p, s, frequency, np.zeros_like(p), nu)
+
+
+def network_stresses(
+    c: StressCoefficients,
+    stresses: Stresses,
+    phi: np.ndarray,
+    shear_rate: np.ndarray,
+    x: np.ndarray,
     fluctuation_ratio: np.ndarray,
+    compaction: tuple[np.ndarray, np.ndarray],
     network_ratio: float | None = None,
 ) -> Stresses:
-    """φ ≥ φc, compliant spheres: eqs. 44–47; the elastic parts are the contactNetwork effect.
+    """Add the contact network's elastic stresses (the contactNetwork effect) to either regime.
 
-    The elastic shear stress is η p_el (MODEL.md) or, with a network stress ratio μ_el (the
-    `exponential` row of network_stress_ratio.py), μ_el p_el.
+    p_el = (π/8) E c with the compaction c and its slope dc/dφ of network_onset.py (c = φ − φc above
+    φc in MODEL.md eq. 44); s_el = η p_el (MODEL.md eq. 46) or, with a network stress ratio μ_el
+    (the `exponential` row of network_stress_ratio.py), μ_el p_el; pPrime gains (π/8) E dc/dφ.
     """
-    tau = c.contact_duration
-    elastic_pressure = c.elastic_modulus * (phi - c.phic)  # (π/8) E (φ − φc)
-    p = c.rho_p * c.phic * (1.0 + c.epsilon) * SQRT_PI / 12.0 * c.sigma * x / tau + elastic_pressure
+    value, slope = compaction
+    elastic_pressure = c.elastic_modulus * value
     eta = c.stress_ratio_factor * fluctuation_ratio  # η = c_η σu'/T^½ (eq. 46)
     network = eta if network_ratio is None else network_ratio
-    s = (
-        c.pair_correction / 15.0 * c.rho_p * c.phic * c.sigma**2 * shear_rate / tau
-        + network * elastic_pressure
-    )
-    frequency = np.full_like(p, 1.0 / tau)
-    p_prime = np.full_like(p, c.elastic_modulus)
     # ν = s/(ρp φ u'); the elastic part is a yield stress, unbounded as T, u' → 0.
-    # (Evaluated for the whole batch; the caller keeps it only where φ ≥ φc > 0.)
+    # (Evaluated for the whole batch; it is kept only where p_el > 0, so φ > 0.)
     with np.errstate(divide="ignore", invalid="ignore"):
         # s_el/(ρp φ u'): c_η σ/x p_el/(ρp φ) (kinetic) or μ_el p_el/(ρp φ u')
         per_rate = (
             c.stress_ratio_factor * c.sigma / x if network_ratio is None else network_ratio / shear_rate
         )
         yield_part = np.where(elastic_pressure > 0.0, per_rate * elastic_pressure / (c.rho_p * phi), 0.0)
-        nu = c.pair_correction / 15.0 * c.phic * c.sigma**2 / (phi * tau) + yield_part
-    return Stresses(p, s, frequency, p_prime, nu)
+    return Stresses(
+        stresses.p + elastic_pressure,
+        stresses.s + network * elastic_pressure,
+        stresses.collision_frequency,
+        stresses.p_prime + c.elastic_modulus * slope,
+        stresses.nu + yield_part,
+    )
 
 
 def dissipation_rate(

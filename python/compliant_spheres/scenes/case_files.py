@@ -56,6 +56,8 @@ def model_coefficients(scene: Scene) -> dict[str, Any]:
         coeffs["criticalVolumeFraction"] = closures.critical
     if options.closures or options.network:
         coeffs["networkStressRatio"] = closures.network
+    if options.closures or options.onset:
+        coeffs["networkOnset"] = closures.onset
     if options.full_pressure_gradient == "on":  # written only when on: other cases stay as they were
         coeffs["fullPressureGradient"] = "on"
     if options.pressure_flux != "secant":  # likewise: written only when not the default

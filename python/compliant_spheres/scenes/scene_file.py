@@ -21,7 +21,7 @@ def toml_value(value: Any) -> str:
     return '"' + str(value).replace("\\", "\\\\").replace('"', '\\"') + '"'
 
 
-PRESET_CHOICES = ("closures", "radial", "restitution", "correlation", "critical", "network")
+PRESET_CHOICES = ("closures", "radial", "restitution", "correlation", "critical", "network", "onset")
 
 
 def scene_to_toml(scene: Scene) -> str:

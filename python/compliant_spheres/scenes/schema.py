@@ -109,6 +109,7 @@ class ModelOptions:
     correlation: str = ""
     critical: str = ""
     network: str = ""
+    onset: str = ""
     nu_max: float = 1e3
     rcp_gap: float = 1e-4
     phic_gap: float = 1e-3
@@ -154,7 +155,13 @@ class ModelOptions:
     def selected_closures(self) -> Closures:
         """The closures of [model]: the preset's, each family overridden where named."""
         return Closures.of_preset(
-            self.closures, self.radial, self.restitution, self.correlation, self.critical, self.network
+            self.closures,
+            self.radial,
+            self.restitution,
+            self.correlation,
+            self.critical,
+            self.network,
+            self.onset,
         )
 
 

@@ -46,6 +46,9 @@ struct ClosureConstants
     //- d of tauc = (sigma/d)(rhoP/E)^(1/2) (MODEL.md, paper eq. 38: 5)
     double contactDurationDivisor = 5.0;
 
+    //- w of the smoothstep network onset over phic -+ w (a round value)
+    double networkOnsetWidth = 0.01;
+
     //- Each constant finite and in its range (the Python twin's messages)
     void check() const
     {
@@ -111,6 +114,13 @@ struct ClosureConstants
             (
                 "contactDurationDivisor", contactDurationDivisor,
                 "contactDurationDivisor > 0"
+            );
+        }
+        if (!(networkOnsetWidth > 0 && networkOnsetWidth <= 0.1))
+        {
+            throwInputError
+            (
+                "networkOnsetWidth", networkOnsetWidth, "0 < networkOnsetWidth <= 0.1"
             );
         }
     }

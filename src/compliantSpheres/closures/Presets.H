@@ -27,6 +27,7 @@ struct Preset
     const char* correlation;
     const char* critical;
     const char* network;
+    const char* onset;
     ClosureConstants constants;
     const char* source;
 };
@@ -41,15 +42,16 @@ namespace presetConstants
 inline ClosureConstants calibrated()
 {
     ClosureConstants constants;
-    constants.radialDense = 0.9046542301085718;
-    constants.correlationCoefficient = 1.719752708955305;
-    constants.correlationExponent = 1.8880054553379764;
-    constants.correlationOnset = 0.37844801210069046;
-    constants.phicRough = 0.564412723931948;
-    constants.phicFriction = 0.34331081867222557;
-    constants.networkRatioSmooth = 0.2416459979491979;
-    constants.networkRatioRough = 0.43553303480020633;
-    constants.contactDurationDivisor = 4.1134903772677305;
+    constants.radialDense = 0.9349110919650989;
+    constants.correlationCoefficient = 1.456190430515936;
+    constants.correlationExponent = 1.8133208515742338;
+    constants.correlationOnset = 0.36207531320064823;
+    constants.phicRough = 0.5543262569257765;
+    constants.phicFriction = 0.44243801348774614;
+    constants.networkRatioSmooth = 0.25819611560217814;
+    constants.networkRatioRough = 0.4550294087402101;
+    constants.contactDurationDivisor = 3.8217001472991825;
+    constants.networkOnsetWidth = 0.019627921145079382;
     return constants;
 }
 
@@ -61,11 +63,12 @@ const Preset presets[] =
 {
     {
         "default", "seed", "JenkinsZhang2002", "BerziVescovi2015",
-        "ChialvoSunSundaresan2012", "kinetic", ClosureConstants(), "MODEL.md"
+        "ChialvoSunSundaresan2012", "kinetic", "sharp", ClosureConstants(), "MODEL.md"
     },
     {
         "calibrated", "ChialvoSundaresan2013Dense", "JenkinsZhang2002",
-        "jammingSaturated", "exponential", "exponential", presetConstants::calibrated(),
+        "jammingSaturated", "exponential", "exponential", "smoothstep",
+        presetConstants::calibrated(),
         "fitted to monodisperse LAMMPS DEM (docs/dem.md 'Calibration', issue 17)"
     },
 };

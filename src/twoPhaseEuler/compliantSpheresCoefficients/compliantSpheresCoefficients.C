@@ -23,7 +23,8 @@ const char* const knownKeywords[] =
 {
     "sigma", "rhoP", "e", "mu", "beta0", "kn", "E", "phic", "effects",
     "radialDistribution", "effectiveRestitution", "correlationLength",
-    "criticalVolumeFraction", "networkStressRatio", "closures", "rcpGap",
+    "criticalVolumeFraction", "networkStressRatio", "networkOnset", "closures",
+    "rcpGap",
     "phicGap", "nuMax", "tolerance", "maxIterations", "fullPressureGradient",
     "pressureFlux", "Prt"
 };
@@ -231,7 +232,8 @@ void Foam::compliantSpheresCoefficients::readClosures()
             nameOf(::compliantSpheres::correlationLengthKeyword),
             nameOf(::compliantSpheres::criticalVolumeFractionKeyword),
             nameOf(::compliantSpheres::presetKeyword),
-            nameOf(::compliantSpheres::networkStressRatioKeyword)
+            nameOf(::compliantSpheres::networkStressRatioKeyword),
+            nameOf(::compliantSpheres::networkOnsetKeyword)
         );
     }
     catch (const ::compliantSpheres::InputError& error)

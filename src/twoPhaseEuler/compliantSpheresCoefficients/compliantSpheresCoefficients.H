@@ -39,6 +39,7 @@ Description
         correlationLength    | a name of its closure table      | preset's
         criticalVolumeFraction | a name of its closure table    | preset's
         networkStressRatio   | a name of its closure table      | preset's
+        networkOnset         | a name of its closure table      | preset's
         rcpGap               | delta below 0.64 for B           | 1e-4
         phicGap              | gap below phic for rigid g0      | 1e-3
         nuMax                | cap on nu [m^2/s]                | 1e3

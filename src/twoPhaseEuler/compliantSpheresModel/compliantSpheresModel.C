@@ -125,6 +125,7 @@ void Foam::RASModels::compliantSpheresModel::readCoefficients()
         << model_->closures().correlation->name
         << ", criticalVolumeFraction " << model_->closures().critical->name
         << ", networkStressRatio " << model_->closures().network->name
+        << ", networkOnset " << model_->closures().onset->name
         << nl
         << typeName << ": epsilon " << model_->effectiveRestitution()
         << ", phic " << model_->criticalVolumeFraction()
@@ -300,7 +301,8 @@ void Foam::RASModels::compliantSpheresModel::correctFluxSlope()
     // interpolate(rAU pPrime) snGrad(alpha) (twoPhaseEulerFoam pU/pEqn.H),
     // the linearisation of snGrad(p). p is not smooth where a face leaves
     // the contact network: p_el = (pi/8) E (phi - phic) has a kink at phic
-    // (MODEL.md eq. 44) and the collisional slope diverges towards phic. So
+    // (MODEL.md eq. 44; the smoothstep onset bends it over phic -+ w) and
+    // the collisional slope diverges towards phic. So
     // across a face from a jammed cell to a loose or empty one, pPrime times
     // the jump of alpha is orders of magnitude more than the jump of p, and
     // blows a jammed free surface apart (tests/openfoam/

@@ -76,9 +76,10 @@ const Column columns[] =
     {"critical", false, nullptr, criticalVolumeFractionKeyword},
     {"preset", false, nullptr, presetKeyword},                // default: the first preset
     {"network", false, nullptr, networkStressRatioKeyword},
+    {"onset", false, nullptr, networkOnsetKeyword},
 };
 const int nColumns = sizeof(columns)/sizeof(columns[0]);
-const int nWords = 7;
+const int nWords = 8;
 const int firstWord = nColumns - nWords;
 
 //- The output columns; the regime (no number) is spelt by name
@@ -142,6 +143,7 @@ void printUsage(std::FILE* stream)
         "    correlation  %s\n"
         "    critical     %s\n"
         "    network      %s\n"
+        "    onset        %s\n"
         "Output: the input columns as given, then\n"
         "  %s\n"
         "printed with %%.17g; nan where the point is inadmissible (rigid spheres\n"
@@ -155,7 +157,8 @@ void printUsage(std::FILE* stream)
         closureNames(effectiveRestitutions).c_str(),
         closureNames(correlationLengths).c_str(),
         closureNames(criticalVolumeFractions).c_str(),
-        closureNames(networkStressRatios).c_str(), outputHeader().c_str()
+        closureNames(networkStressRatios).c_str(),
+        closureNames(networkOnsets).c_str(), outputHeader().c_str()
     );
 }
 
@@ -347,7 +350,8 @@ std::string evaluateTable(std::istream& input, long& nRows)
                         Closures::select
                         (
                             key.words[1], key.words[2], key.words[3],
-                            key.words[4], key.words[5], key.words[6]
+                            key.words[4], key.words[5], key.words[6],
+                            key.words[7]
                         )
                     )
                 );
