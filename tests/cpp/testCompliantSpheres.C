@@ -380,10 +380,12 @@ void testCheck3()
 
 void testCheck4()
 {
+    for (const NetworkOnsetClosure& onset : networkOnsets)
     for (const RadialDistributionClosure& closure : radialDistributions)
     {
         Closures closures;
         closures.radial = &closure;
+        closures.onset = &onset;
         for (double kappaStar = 1e1; kappaStar <= 1e11; kappaStar *= 10)
         {
             const Model model(dimensionless(kappaStar), Effects::all(), closures);
@@ -415,7 +417,7 @@ void testCheck4()
                 gapDifference = difference;
             }
             const std::string where =
-                std::string("check 4 (") + closure.name
+                std::string("check 4 (") + closure.name + ", " + onset.name
               + "): kappa* = " + num(kappaStar);
             check(jammedAtPhic, where + ": phi = phic is jammed");
             check(decreasing, where + ": the jump at phic shrinks with the gap");
@@ -605,6 +607,7 @@ void testCheck5()
 
 void testPressureSlope()
 {
+    for (const NetworkOnsetClosure& onset : networkOnsets)
     for (const RadialDistributionClosure& closure : radialDistributions)
     for
     (
@@ -614,10 +617,11 @@ void testPressureSlope()
             "pairDistribution+friction+compliance+contactNetwork", "none"
         }
     )
-    for (double phi : {0.2, 0.45, 0.52, 0.57, 0.6, 0.62})
+    for (double phi : {0.2, 0.45, 0.52, 0.57, 0.58, 0.592, 0.6, 0.62})
     {
         Closures closures;
         closures.radial = &closure;
+        closures.onset = &onset;
         const Effects effects = Effects::parse(spelling);
         const Model model(dimensionless(1e4), effects, closures);
         if (effects.correlation && phi > 0.49) continue;
@@ -632,7 +636,7 @@ void testPressureSlope()
         (
             relativeDifference(r.pPrime, difference) < 1e-6,
             std::string("pPrime = dp/dphi (") + spelling + ", "
-          + closure.name + ", phi = " + num(phi) + "): "
+          + closure.name + ", " + onset.name + ", phi = " + num(phi) + "): "
           + num(r.pPrime) + " vs " + num(difference)
         );
     }
@@ -731,21 +735,39 @@ void testRobustness()
     const double beta0s[] = {-1, 0, 1};
     const double shearRates[] = {0, 1e-12, 1e-6, 1, 1e4};
     const double divUs[] = {-1e3, -1, -1e-9, 0, 1e-9, 1, 1e3};
+    // Every pair of the first two tables, then the other presets and the
+    // other network onsets (with the default's closures and constants)
+    std::vector<Closures> closureSets;
+    for (const RadialDistributionClosure& radial : radialDistributions)
+    for (const EffectiveRestitutionClosure& restitution : effectiveRestitutions)
+    {
+        Closures closures;
+        closures.radial = &radial;
+        closures.restitution = &restitution;
+        closureSets.push_back(closures);
+    }
+    for (const Preset& preset : presets)
+    {
+        if (&preset != &presets[0]) closureSets.push_back(Closures::select("", "", "", "", preset.name));
+    }
+    for (const NetworkOnsetClosure& onset : networkOnsets)
+    {
+        if (&onset != &networkOnsets[0])
+        {
+            closureSets.push_back(Closures::select("", "", "", "", "", "", onset.name));
+        }
+    }
     for (int bits = 0; bits < 32; ++bits)
     {
         const Effects effects = effectsFromBits(bits);
         if (effects.contactNetwork && !effects.compliance) continue;
-        for (const RadialDistributionClosure& radial : radialDistributions)
-        for (const EffectiveRestitutionClosure& restitution : effectiveRestitutions)
+        for (const Closures& closures : closureSets)
         for (double kappaStar : kappas)
         for (double e : es)
         for (double mu : mus)
         for (double beta0 : beta0s)
         {
             if (!effects.compliance && kappaStar != kappas[0]) continue;
-            Closures closures;
-            closures.radial = &radial;
-            closures.restitution = &restitution;
             Material material = dimensionless(effects.compliance ? kappaStar : 0, e, mu);
             material.beta0 = beta0;
             Limiters limiters;
@@ -760,9 +782,11 @@ void testRobustness()
                 ++nStates;
                 maxIterations = std::max(maxIterations, r.iterations);
                 if (r.regime == Regime::inadmissible) continue;
+                // on the contact network at rest (p = p_el > 0), or unsheared
+                // with a rate-independent network ratio mu_el: a yield stress
                 const bool yield =
-                    r.regime == Regime::jammed && r.T == 0 && effects.contactNetwork
-                 && phi > model.criticalVolumeFraction();
+                    effects.contactNetwork && r.p > 0
+                 && (r.T == 0 || (shearRate == 0 && closures.network->ratio));
                 const bool ok =
                     std::isfinite(r.T) && std::isfinite(r.p) && std::isfinite(r.s)
                  && std::isfinite(r.ratio) && std::isfinite(r.L)
@@ -851,6 +875,34 @@ void testErrors()
     expectError("networkStressRatio", [&]{ Closures none; none.network = nullptr; none.check(); });
     expectError("contactDurationDivisor", [&]{
         Closures closures; closures.constants.contactDurationDivisor = 0; closures.check(); });
+    expectError("networkOnset", [&]{ Closures::select("", "", "", "", "", "", "gradual"); });
+    expectError("networkOnset", [&]{ Closures none; none.onset = nullptr; none.check(); });
+    expectError("networkOnsetWidth", [&]{
+        Closures closures; closures.constants.networkOnsetWidth = 0; closures.check(); });
+    {
+        // The smoothstep onset: p - p_sharp = (pi/8) E (c - max(phi - phic, 0)) with
+        // c = w t^3 (2 - t), t = (phi - phic + w)/(2w), inside phic -+ w; the sharp
+        // onset's p outside it; T unchanged (the elastic stresses do no work)
+        const Closures sharp = Closures::select("", "", "", "", "calibrated", "", "sharp");
+        const Closures smooth = Closures::select("", "", "", "", "calibrated");
+        const Model a(good, all, sharp), b(good, all, smooth);
+        const double phic = a.criticalVolumeFraction();
+        const double w = smooth.constants.networkOnsetWidth;
+        const double modulus = constants::pi/8*a.youngsModulus();
+        bool agree = std::string(smooth.onset->name) == "smoothstep";
+        for (double delta : {-1.5*w, -w, -0.5*w, 0.0, 0.25*w, w, 2*w})
+        {
+            const double t = std::min(std::max(0.5*(1 + delta/w), 0.0), 1.0);
+            const double c = delta >= w ? delta : w*t*t*t*(2 - t);
+            const Result ra = a.evaluate(phic + delta, 50.0, -3.0);
+            const Result rb = b.evaluate(phic + delta, 50.0, -3.0);
+            const double expected = ra.p + modulus*(c - std::max(delta, 0.0));
+            agree = agree && rb.T == ra.T && std::fabs(rb.p - expected) <= 1e-12*rb.p
+             && std::fabs(rb.pPrime - ra.pPrime - modulus*(t*t*(3 - 2*t) - (delta >= 0)))
+             <= 1e-9*rb.pPrime;
+        }
+        check(agree, "smoothstep network onset: p_el = (pi/8) E w t^3 (2 - t), T unchanged");
+    }
     {
         // The exponential network stress ratio: s - s_kinetic = (mu_el - eta) p_el
         // above phic, p unchanged, s/p = s/p of the outputs (docs/model-notes.md)

@@ -23,6 +23,7 @@ from cross_helpers import (
 from compliant_spheres.model import (
     CORRELATION_MODELS,
     NETWORK_MODELS,
+    ONSET_MODELS,
     PHIC_MODELS,
     PRESET_NAMES,
     RADIAL_MODELS,
@@ -31,7 +32,7 @@ from compliant_spheres.model import (
 
 EFFECT_NAMES = ("pairDistribution", "friction", "correlation", "compliance", "contactNetwork")
 COLUMNS = ["phi", "shear_rate", "div_u", "kn", "rho_p", "sigma", "e", "mu", "beta0", "phic"]
-COLUMNS += ["effects", "radial", "restitution", "correlation", "critical", "preset", "network"]
+COLUMNS += ["effects", "radial", "restitution", "correlation", "critical", "preset", "network", "onset"]
 ROWS_PER_MATERIAL = 14
 MATERIALS_PER_COMBINATION = 8  # x 24 valid effect sets x closure pairs x 14 rows
 
@@ -52,15 +53,29 @@ def random_states(seed: int = 20240611) -> list[list[str]]:
     rng = np.random.default_rng(seed)
     rows: list[list[str]] = []
     # Every pair of the radial and restitution tables, and empty cells (= the preset's) beside the
-    # others; every other row of the correlation-length, critical-volume-fraction and network
-    # stress-ratio tables; every preset, alone and with a family overridden
-    closures = [(r, s, "", "", "", "") for r, s in itertools.product(RADIAL_MODELS, RESTITUTION_MODELS)]
-    closures += [(RADIAL_MODELS[-1], "", "", "", "", ""), ("", RESTITUTION_MODELS[-1], "", "", "", "")]
-    closures += [("", "", name, "", "", "") for name in CORRELATION_MODELS[1:]]
-    closures += [("", "", "", name, "", "") for name in PHIC_MODELS[1:]]
-    closures += [("", "", "", "", "", name) for name in NETWORK_MODELS[1:]]
-    closures += [("", "", "", "", name, "") for name in PRESET_NAMES[1:]]
-    closures += [(RADIAL_MODELS[0], "", CORRELATION_MODELS[0], "", PRESET_NAMES[-1], NETWORK_MODELS[0])]
+    # others; every other row of the correlation-length, critical-volume-fraction, network
+    # stress-ratio and network-onset tables; every preset, alone and with families overridden
+    closures = [(r, s, "", "", "", "", "") for r, s in itertools.product(RADIAL_MODELS, RESTITUTION_MODELS)]
+    closures += [
+        (RADIAL_MODELS[-1], "", "", "", "", "", ""),
+        ("", RESTITUTION_MODELS[-1], "", "", "", "", ""),
+    ]
+    closures += [("", "", name, "", "", "", "") for name in CORRELATION_MODELS[1:]]
+    closures += [("", "", "", name, "", "", "") for name in PHIC_MODELS[1:]]
+    closures += [("", "", "", "", "", name, "") for name in NETWORK_MODELS[1:]]
+    closures += [("", "", "", "", "", "", name) for name in ONSET_MODELS[1:]]
+    closures += [("", "", "", "", name, "", "") for name in PRESET_NAMES[1:]]
+    closures += [
+        (
+            RADIAL_MODELS[0],
+            "",
+            CORRELATION_MODELS[0],
+            "",
+            PRESET_NAMES[-1],
+            NETWORK_MODELS[0],
+            ONSET_MODELS[0],
+        )
+    ]
     for effects, names in itertools.product(effect_spellings(), closures):
         compliance = effects == "all" or "compliance" in effects
         for _ in range(MATERIALS_PER_COMBINATION):

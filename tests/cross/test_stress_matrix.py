@@ -29,6 +29,7 @@ from compliant_spheres import stress_matrix as matrix
 from compliant_spheres.model import (
     CORRELATION_MODELS,
     NETWORK_MODELS,
+    ONSET_MODELS,
     PHIC_MODELS,
     PRESET_NAMES,
     RADIAL_MODELS,
@@ -59,7 +60,7 @@ def test_matrix_covers_the_issue(python_summary: matrix.MatrixSummary) -> None:
     assert pairs >= set(itertools.product(RADIAL_MODELS, RESTITUTION_MODELS))  # every pair
     for column, table in zip(
         matrix.CLOSURE_COLUMNS[2:],
-        (CORRELATION_MODELS, PHIC_MODELS, PRESET_NAMES, NETWORK_MODELS),
+        (CORRELATION_MODELS, PHIC_MODELS, PRESET_NAMES, NETWORK_MODELS, ONSET_MODELS),
         strict=True,
     ):
         named = {names[matrix.CLOSURE_COLUMNS.index(column)] for names in matrix.CLOSURES}

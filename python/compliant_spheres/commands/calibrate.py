@@ -88,15 +88,17 @@ def handle(args: argparse.Namespace) -> int:
             continue
         ratios = cal.ratio_table(group, model, fit.constants)
         ok = cal.meets_targets(ratios)
+        within = cal.meets_targets_within_error(ratios, group)
         print(f"\n{title}: model/DEM")
         print(f"{'e':>4} {'mu':>4} {'kappa*':>7} {'phi':>5} {'p*':>6} {'s*':>6} {'s/p':>6}  target")
         rows = []
-        for point, ratio, good in zip(group, ratios, ok, strict=True):
+        for point, ratio, good, near in zip(group, ratios, ok, within, strict=True):
             scope = "met" if good else "MISSED"
             scope = scope if cal.in_target_range(point) else "(outside range)"
+            note = " (met within the DEM's standard error)" if scope == "MISSED" and near else ""
             print(
                 f"{point.e:4.2g} {point.mu:4.2g} {point.kappa_star:7.0e} {point.phi:5.3f} "
-                f"{ratio[0]:6.3f} {ratio[1]:6.3f} {ratio[2]:6.3f}  {scope}"
+                f"{ratio[0]:6.3f} {ratio[1]:6.3f} {ratio[2]:6.3f}  {scope}{note}"
             )
             rows.append(
                 {
@@ -108,10 +110,15 @@ def handle(args: argparse.Namespace) -> int:
                     "s_ratio": ratio[1],
                     "ratio_ratio": ratio[2],
                     "target": scope,
+                    "met_within_dem_error": bool(near),
                 }
             )
         inside = [r for r in rows if r["target"] != "(outside range)"]
-        print(f"targets met at {sum(r['target'] == 'met' for r in inside)}/{len(inside)} points in range")
+        near = sum(r["target"] == "MISSED" and r["met_within_dem_error"] for r in inside)
+        print(
+            f"targets met at {sum(r['target'] == 'met' for r in inside)}/{len(inside)} points in range"
+            + (f"; {near} more within the DEM's standard error" if near else "")
+        )
         tables[title.split()[0]] = rows
     if args.cross_validate:
         print_cross_validation(fitted, model, free, args.no_progress)

@@ -190,6 +190,11 @@ def dem_values(points: Sequence[DemPoint]) -> np.ndarray:
     return np.array([[p.p_star, p.s_star, p.ratio] for p in points])
 
 
+def dem_errors(points: Sequence[DemPoint]) -> np.ndarray:
+    """The DEM's standard errors of p*, s*, s/p (rows)."""
+    return np.array([[p.p_star_error, p.s_star_error, p.ratio_error] for p in points])
+
+
 def residuals(points: Sequence[DemPoint], preset: str | Closures, constants: ClosureConstants) -> np.ndarray:
     """ln(model/DEM) of p*, s* and RATIO_WEIGHT ln(model/DEM) of s/p, flattened point by point."""
     logs = np.log(model_values(points, preset, constants) / dem_values(points))
@@ -258,6 +263,14 @@ def meets_targets(ratios: np.ndarray) -> np.ndarray:
     """Per row of model/DEM (p*, s*, s/p): p*, s* within 1.5× and s/p within 10 %."""
     stresses = np.all((ratios[:, :2] <= STRESS_FACTOR) & (ratios[:, :2] >= 1.0 / STRESS_FACTOR), axis=1)
     return stresses & (np.abs(ratios[:, 2] - 1.0) <= RATIO_TOLERANCE)
+
+
+def meets_targets_within_error(ratios: np.ndarray, points: Sequence[DemPoint]) -> np.ndarray:
+    """Per row: whether the targets are met with some DEM value within ± one standard error of its mean."""
+    relative = np.minimum(dem_errors(points) / dem_values(points), 0.999)
+    low, high = ratios / (1.0 + relative), ratios / (1.0 - relative)  # model/DEM at DEM ± error
+    stresses = np.all((low[:, :2] <= STRESS_FACTOR) & (high[:, :2] >= 1.0 / STRESS_FACTOR), axis=1)
+    return stresses & (low[:, 2] <= 1.0 + RATIO_TOLERANCE) & (high[:, 2] >= 1.0 - RATIO_TOLERANCE)
 
 
 @dataclass(frozen=True)

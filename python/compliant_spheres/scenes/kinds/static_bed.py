@@ -1,8 +1,8 @@
 """The reference's static elastic bed under gravity, shared by settlingColumn and shearedBed.
 
-At rest (u' = 0, ∇·u = 0: T = 0) the elastic pressure p_el = (π/8) E (φ − φc) of the contact
-network carries the weight: dp/dy = −(ρp − ρ_f) φ g, solved downwards from a bed top where p = 0.
-The scene's [flow] gives g.
+At rest (u' = 0, ∇·u = 0: T = 0) the elastic pressure p_el = (π/8) E c of the contact network
+(c = φ − φc above φc with MODEL.md's sharp onset; model/network_onset.py) carries the weight:
+dp/dy = −(ρp − ρ_f) φ g, solved downwards from a bed top where p = 0. The scene's [flow] gives g.
 """
 
 from __future__ import annotations
@@ -38,9 +38,9 @@ class HydrostaticBed:
 
 
 def _static_pressure_curve(scene: Scene) -> tuple[np.ndarray, np.ndarray]:
-    """p(φ) of the reference at rest (u' = 0, ∇·u = 0), from φc to 0.7."""
+    """p(φ) of the reference at rest (u' = 0, ∇·u = 0), from where the network sets in to 0.7."""
     model = scene.reference()
-    phi = np.linspace(model.phic, 0.7, 20001)
+    phi = np.linspace(model.network_onset_phi, 0.7, 20001)
     return phi, np.asarray(model.evaluate(phi, 0.0, 0.0).p)
 
 
