@@ -8,8 +8,9 @@
         states again with the calibrated preset (closures/Presets.H), and the
         ratio of its cost per state to the default's (issue 17: <= 1.1), and of
         the calibrated preset with the default's g0 (seed) in place of its
-        ChialvoSundaresan2013: the share of the excess that is the g0's own
-        arithmetic.  Each figure is the median of 5 repeats, the two models
+        ChialvoSundaresan2013Dense, and with the default's sharp network onset
+        in place of its smoothstep: the shares of the excess that are the
+        g0's and the onset's own arithmetic.  Each figure is the median of 5 repeats, the two models
         compared interleaved.
         Build and run: core_throughput.sh
 \*---------------------------------------------------------------------------*/
@@ -109,6 +110,11 @@ int main()
         benchmarkCore::material(), Effects::all(),
         Closures::select("seed", "", "", "", "calibrated")
     );
+    const Model calibratedSharpOnset
+    (
+        benchmarkCore::material(), Effects::all(),
+        Closures::select("", "", "", "", "calibrated", "", "sharp")
+    );
 
     const std::size_t n = 1000000;
     std::mt19937_64 random(12345);
@@ -141,6 +147,11 @@ int main()
         "calibrated preset with the seed g0",
         comparePresets(model, calibratedSeedG0, phi, shearRate, divU, checksum)
     );
+    printCosts
+    (
+        "calibrated preset with the sharp onset",
+        comparePresets(model, calibratedSharpOnset, phi, shearRate, divU, checksum)
+    );
 
     // The same comparison on dense states only, phi uniform in [0.45, 0.64]
     // (the range of issue 17's targets and of dense CFD cells)
@@ -155,6 +166,11 @@ int main()
     (
         "dense states, calibrated preset with the seed g0",
         comparePresets(model, calibratedSeedG0, phi, shearRate, divU, checksum)
+    );
+    printCosts
+    (
+        "dense states, calibrated preset with the sharp onset",
+        comparePresets(model, calibratedSharpOnset, phi, shearRate, divU, checksum)
     );
     std::printf("(checksum %.6g)\n", checksum);
     return 0;

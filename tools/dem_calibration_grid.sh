@@ -7,8 +7,9 @@
 # current validation pairs, (0.7, 0.4) and (0.9, 0.2), chosen and run (results unread) before the
 # refit on phases 1-5 was written into both codes, never fitted (docs/dem.md "Calibration").
 # Phases 7 and 8 validated the next two refits the same way; phase 9 validates the network onset
-# closure, on pairs off the 0.1 grid (all of its interior pairs are calibration data by now).
-# Usage: tools/dem_calibration_grid.sh [phase ...]   (phases: 1-9; default 1-4)
+# closure, on pairs off the 0.1 grid (all of its interior pairs are calibration data by now);
+# phase 10 validates the preset refitted with the sharp onset on phases 1-9.
+# Usage: tools/dem_calibration_grid.sh [phase ...]   (phases: 1-10; default 1-4)
 set -e
 cd "$(dirname "$0")/.."
 cs=".venv/bin/compliant-spheres"
@@ -39,6 +40,7 @@ for phase in ${*:-1 2 3 4}; do
         7) validate 0.7 0.2 0.58 0.9 0.4 0.60; continue ;;
         8) validate 0.8 0.1 0.58 0.8 0.3 0.60 0.8 0.5 0.56; continue ;;
         9) validate 0.75 0.15 0.58 0.85 0.25 0.60 0.75 0.45 0.56; continue ;;
+        10) validate 0.75 0.25 0.60 0.85 0.45 0.58 0.8 0.15 0.56; continue ;;
     esac
     for pair in $pairs; do
         e=${pair%,*}; mu=${pair#*,}

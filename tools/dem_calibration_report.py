@@ -42,10 +42,11 @@ def main() -> None:
     held = [p for p in points if cal.is_held_out(p, pairs, fit["hold_out_phi"])]
     ratios = cal.ratio_table(held, "calibrated")
     ok = cal.meets_targets(ratios)
+    within = cal.meets_targets_within_error(ratios, held)
     print("\n| e | μ | κ* | φ | p* cal/DEM | s* cal/DEM | s/p cal/DEM | target |")
     print("|---|---|---|---|---|---|---|---|")
-    for point, ratio, good in zip(held, ratios, ok, strict=True):
-        verdict = "met" if good else "**missed**"
+    for point, ratio, good, near in zip(held, ratios, ok, within, strict=True):
+        verdict = "met" if good else "**missed**" + (" (met within the DEM's standard error)" if near else "")
         print(
             f"| {point.e:g} | {point.mu:g} | {point.kappa_star:.0e} | {point.phi:.2f} "
             f"| {ratio[0]:.3f} | {ratio[1]:.3f} | {ratio[2]:.3f} | {verdict} |"

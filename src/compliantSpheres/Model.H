@@ -71,6 +71,8 @@ class Model
         double rcpLimit_;                 // 0.64 - rcpGap
         double rigidLimit_;               // phic - phicGap
         StressCoefficients stress_;
+        double onsetWidth_;               // w of the network onset
+        double halfInverseWidth_;         // 1/(2w)
 
     // Initialisation helpers (the validated inputs in, one constant out)
 
@@ -198,7 +200,9 @@ public:
             material.rhoP, material.sigma, epsilon_, pairCorrection_, phic_,
             contactDuration_, youngsModulus_, effects.contactNetwork,
             networkRatioOf(material, effects, closures)
-        )
+        ),
+        onsetWidth_(closures.constants.networkOnsetWidth),
+        halfInverseWidth_(0.5/closures.constants.networkOnsetWidth)
     {}
 
 
@@ -388,23 +392,24 @@ public:
             }
 
             // The contact network (closures/NetworkOnset.H): the sharp
-            // onset's compaction is phi - phic where jammed, 0 below phic
-            const bool jammed = result.regime == Regime::jammed;
-            double compaction = 0;
-            double compactionSlope = 0;
+            // onset's compaction is phi - phic where jammed, 0 below phic;
+            // an onset row's from phic - w on
+            const double delta = phi - phic_;
+            double compaction = delta;
+            double compactionSlope = 1;
+            bool networked = result.regime == Regime::jammed;
             if (closures_.onset->compaction)
             {
-                compaction = closures_.onset->compaction
-                (
-                    phi - phic_, closures_.constants.networkOnsetWidth, compactionSlope
-                );
+                networked = delta > -onsetWidth_;
+                if (networked)
+                {
+                    compaction = closures_.onset->compaction
+                    (
+                        delta, onsetWidth_, halfInverseWidth_, compactionSlope
+                    );
+                }
             }
-            else if (jammed)
-            {
-                compaction = phi - phic_;
-                compactionSlope = 1;
-            }
-            if (jammed || compactionSlope > 0)
+            if (networked)
             {
                 addNetworkStresses
                 (

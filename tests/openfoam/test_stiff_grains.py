@@ -69,19 +69,26 @@ def test_glass_column_settles_at_its_own_stiffness(tmp_path: Path, foam_env: dic
 def test_glass_column_settles_with_the_calibrated_closures(tmp_path: Path, foam_env: dict) -> None:
     """The same column at glass's E with `closures = "calibrated"` (issue 17: the contact network's own
     μ_el makes ν's yield part ∝ 1/u', +∞ at u' = 0 under compression, where the kinetic η's stays
-    finite; ν_max caps it): stable at Δt = 1e-4 s, at rest on its static bed (φc(0.5) = 0.5772 of
-    the preset), mass kept to 1e-8."""
+    finite; ν_max caps it; the `smoothstep` network onset carries the bed from φc − w on): stable at
+    Δt = 1e-4 s, at rest on its static bed, which lies at the foot of the onset's ramp (φc(0.5) −
+    w = 0.5605 of the preset), mass kept to 1e-8."""
     text = (HARD_CASES / "glass_settling_column.toml").read_text()
     text = text.replace('effects = "all"\n', 'effects = "all"\nclosures = "calibrated"\n')
     path = tmp_path / "calibrated.toml"
     path.write_text(text)
     scene = load_scene(path)
-    assert scene.model.closures == "calibrated" and scene.reference().network_ratio is not None
+    reference = scene.reference()
+    assert scene.model.closures == "calibrated" and reference.network_ratio is not None
     outcome = run_hard_case(scene, tmp_path / "glass")
-    assert "networkStressRatio exponential" in (tmp_path / "glass" / "log.twoPhaseEulerFoam").read_text()
-    # Measured: volume +4.4e-9, φ within 2.3e-6 of its static bed, bottom φ = 0.57720, 25 s
-    assert_at_rest_on_its_static_bed(scene, outcome, tmp_path / "glass", volume_error=1e-8, phi_error=1e-4)
-    assert outcome.fields.alpha.max() == pytest.approx(scene.reference().phic, abs=1e-4)
+    log = (tmp_path / "glass" / "log.twoPhaseEulerFoam").read_text()
+    assert "networkStressRatio exponential" in log and "networkOnset smoothstep" in log
+    # Measured: volume +9.4e-9; bottom φ 0.56072 against the static bed's 0.56067; the bed spans
+    # 1.6e-4 of φ over its height. At the ramp's foot the network's stiffness is (π/8)E·3t², t ≈ 0.006
+    # (1e-4 of E's), so the bed creeps onto its profile under ν_max rather than springing to it:
+    # max |φ − φ_ref| 1.4e-3, 1.5e-4, 1.1e-4 at t = 0.1, 0.2, 0.3 s (with the sharp onset 2.3e-6)
+    assert_at_rest_on_its_static_bed(scene, outcome, tmp_path / "glass", volume_error=1e-8, phi_error=2e-4)
+    densest = outcome.fields.alpha.max()  # the bottom: at the ramp's foot, far below φc = 0.5801
+    assert reference.network_onset_phi < densest < reference.network_onset_phi + 5e-4
 
 
 def test_glass_column_settles_at_the_planned_stiffness(tmp_path: Path, foam_env: dict) -> None:

@@ -25,7 +25,9 @@ from compliant_spheres.model import (
     CORRELATION_LENGTHS,
     CORRELATION_MODELS,
     NETWORK_MODELS,
+    NETWORK_ONSETS,
     NETWORK_STRESS_RATIOS,
+    ONSET_MODELS,
     PHIC_CLOSURES,
     PHIC_MODELS,
     PRESET_NAMES,
@@ -60,13 +62,14 @@ def test_new_tables_and_presets_are_the_same_in_both_languages(project_root: Pat
     assert cpp_names(core / "closures" / "CorrelationLength.H") == list(CORRELATION_MODELS)
     assert cpp_names(core / "CriticalVolumeFraction.H") == list(PHIC_MODELS)
     assert cpp_names(core / "closures" / "NetworkStressRatio.H") == list(NETWORK_MODELS)
+    assert cpp_names(core / "closures" / "NetworkOnset.H") == list(ONSET_MODELS)
     presets = (core / "closures" / "Presets.H").read_text()
-    rows = re.findall(r'\{\s*"(\w+)", "(\w+)", "(\w+)",\s*"(\w+)",\s*"(\w+)",\s*"(\w+)"', presets)
+    rows = re.findall(r'\{\s*"(\w+)",\s*' + r",\s*".join([r'"(\w+)"'] * 6), presets)
     assert [row[0] for row in rows] == list(PRESET_NAMES)
     for name, *closures in rows:
         preset = PRESETS[name]
         families = [preset.radial, preset.restitution, preset.correlation, preset.critical, preset.network]
-        assert closures == families
+        assert closures == [*families, preset.onset]
     body = presets[presets.index("calibrated()") :]
     for field in dataclasses.fields(ClosureConstants):
         camel = re.sub(r"_(\w)", lambda m: m.group(1).upper(), field.name)
@@ -76,6 +79,7 @@ def test_new_tables_and_presets_are_the_same_in_both_languages(project_root: Pat
             value = numbers[0] / numbers[1] if len(numbers) == 2 else numbers[0]
             assert value == getattr(CALIBRATED, field.name), field.name
     tables = [*CORRELATION_LENGTHS.values(), *PHIC_CLOSURES.values(), *NETWORK_STRESS_RATIOS.values()]
+    tables += list(NETWORK_ONSETS.values())
     assert all(closure.source for closure in tables)
     assert len(re.findall(r"constants\.\w+ = ", body[: body.index("return")])) == len(
         PRESETS["calibrated"].free
@@ -176,6 +180,47 @@ def test_exponential_network_carries_its_own_ratio_above_phic() -> None:
     assert float(b.ratio[-1]) == pytest.approx(mu_el, rel=1e-3)  # κ* = 1e9: the network's ratio
 
 
+def test_smoothstep_network_onset() -> None:
+    """c = w t³(2 − t) over φc ± w (t = (φ − φc + w)/(2w)), the sharp c outside it; T unchanged; p, pPrime
+    continuous at φc ± w; the sharp onset as w → 0; a bed at rest carried from φc − w on."""
+    sharp = Closures.of_preset("calibrated", onset="sharp")
+    smooth = Closures.of_preset("calibrated")
+    assert smooth.onset == "smoothstep"
+    w = CALIBRATED.network_onset_width
+    a, b = (dimensionless_model(1e5, 0.8, 0.3, closures=c) for c in (sharp, smooth))
+    phic = a.phic
+    delta = np.array([-2 * w, -w, -0.5 * w, 0.0, 0.5 * w, w, 2 * w])
+    t = np.clip((delta + w) / (2 * w), 0.0, 1.0)
+    compaction = np.where(delta >= w, delta, w * t**3 * (2 - t))
+    np.testing.assert_allclose(compaction[[2, 3, 4]], [w / 32 * 7 / 4 * 0.5, 3 * w / 16, w * 27 / 64 * 5 / 4])
+    for div_u in (0.0, -2.0, 3.0):
+        ra, rb = a.evaluate(phic + delta, 1.0, div_u), b.evaluate(phic + delta, 1.0, div_u)
+        np.testing.assert_array_equal(rb.T, ra.T)  # the elastic stresses do no work
+        modulus = 1e5 / 2  # (π/8) E = κ*/2 at ρp = σ = 1
+        elastic = modulus * (compaction - np.maximum(delta, 0.0))
+        np.testing.assert_allclose(rb.p, ra.p + elastic, rtol=1e-13)
+        np.testing.assert_allclose(
+            rb.p_prime - ra.p_prime, modulus * (t**2 * (3 - 2 * t) - (delta >= 0)), atol=1e-8
+        )
+    for edge in (phic - w, phic + w):  # C¹: p and pPrime continuous at the ends of the ramp
+        near = b.evaluate(np.array([edge - 1e-10, edge + 1e-10]), 1.0)
+        assert near.p[1] == pytest.approx(near.p[0], rel=1e-6)
+        assert near.p_prime[1] == pytest.approx(near.p_prime[0], rel=1e-4, abs=1e-3 * modulus)
+    narrow = dataclasses.replace(CALIBRATED, network_onset_width=1e-9)
+    c = dimensionless_model(1e5, 0.8, 0.3, closures=dataclasses.replace(smooth, constants=narrow))
+    d = dimensionless_model(1e5, 0.8, 0.3, closures=dataclasses.replace(sharp, constants=narrow))
+    phi = np.array([0.5, phic - 1e-3, phic + 1e-3, 0.63])
+    np.testing.assert_allclose(c.evaluate(phi, 1.0).p, d.evaluate(phi, 1.0).p, rtol=1e-14)
+    assert b.network_onset_phi == phic - w and a.network_onset_phi == phic
+    rest = b.evaluate(np.array([phic - w, phic - 0.5 * w]), 0.0)
+    assert (
+        rest.T.tolist() == [0.0, 0.0]
+        and rest.p[0] == 0.0
+        and rest.p[1] == pytest.approx(modulus * w / 32 * 7 / 8)
+    )
+    assert np.isinf(rest.nu[1])  # at rest on the network: a yield stress (capped by ν_max in a CFD)
+
+
 def test_contact_duration_divisor() -> None:
     """τc = (σ/d)(ρp/E)^½: d = 5 is MODEL.md's eq. 38; the calibrated preset's d, its own."""
     material = dimensionless_model(1e4, 0.7, 0.5).material
@@ -221,6 +266,13 @@ def test_bad_names_and_constants_are_named_errors() -> None:
         ValueError, match=r"network = 'x' is out of range; admissible: kinetic or exponential"
     ):
         Closures(network="x")
+    with pytest.raises(ValueError, match=r"onset = 'x' is out of range; admissible: sharp or smoothstep"):
+        Closures(onset="x")
+    with pytest.raises(
+        ValueError,
+        match=r"network_onset_width = 0 is out of range; admissible: 0 < network_onset_width <= 0.1",
+    ):
+        ClosureConstants(network_onset_width=0)
     with pytest.raises(ValueError, match=r"radial_dense = -1 is out of range; admissible: radial_dense >= 0"):
         ClosureConstants(radial_dense=-1)
     with pytest.raises(ValueError, match=r"phic_rough = 0.7 is out of range"):

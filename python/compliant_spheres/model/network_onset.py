@@ -27,10 +27,11 @@ from .errors import check_name
 
 
 def _smoothstep(delta: np.ndarray, width: float) -> tuple[np.ndarray, np.ndarray]:
-    """c = w t³(2 − t) and dc/dφ = t²(3 − 2t), t = (Δ + w)/(2w) clipped to [0, 1]; Δ above φc + w."""
-    t = np.clip(0.5 * (1.0 + delta / width), 0.0, 1.0)
-    compaction = np.where(delta >= width, delta, width * t**3 * (2.0 - t))
-    return compaction, t**2 * (3.0 - 2.0 * t)
+    """c = w t³(2 − t) + max(Δ − w, 0) and dc/dφ = t²(3 − 2t), t = (Δ + w)/(2w) clipped to [0, 1]."""
+    t = np.clip(0.5 + delta * (0.5 / width), 0.0, 1.0)
+    t2 = t * t
+    compaction = width * t2 * t * (2.0 - t) + np.maximum(delta - width, 0.0)
+    return compaction, t2 * (3.0 - 2.0 * t)
 
 
 class OnsetClosure(NamedTuple):

@@ -29,16 +29,15 @@ class Preset(NamedTuple):
 
 
 CALIBRATED_CONSTANTS = ClosureConstants(  # `compliant-spheres calibrate` (docs/dem-calibration/fit.json)
-    radial_dense=0.9349110919650989,
-    correlation_coefficient=1.456190430515936,
-    correlation_exponent=1.8133208515742338,
-    correlation_onset=0.36207531320064823,
-    phic_rough=0.5543262569257765,
-    phic_friction=0.44243801348774614,
-    network_ratio_smooth=0.25819611560217814,
-    network_ratio_rough=0.4550294087402101,
-    contact_duration_divisor=3.8217001472991825,
-    network_onset_width=0.019627921145079382,
+    radial_dense=0.8921349192790046,
+    correlation_coefficient=1.6792521125264164,
+    correlation_exponent=1.8553144110780748,
+    correlation_onset=0.3772600548450554,
+    phic_rough=0.5646653527579979,
+    phic_friction=0.33914673349658786,
+    network_ratio_smooth=0.2383328917775573,
+    network_ratio_rough=0.4360427285992538,
+    contact_duration_divisor=4.106019216631623,
 )
 
 CALIBRATED_FREE = (
@@ -51,7 +50,6 @@ CALIBRATED_FREE = (
     "network_ratio_smooth",
     "network_ratio_rough",
     "contact_duration_divisor",
-    "network_onset_width",
 )
 
 PRESETS: dict[str, Preset] = {
@@ -71,7 +69,7 @@ PRESETS: dict[str, Preset] = {
         "jammingSaturated",
         "exponential",
         "exponential",
-        "smoothstep",
+        "sharp",
         CALIBRATED_CONSTANTS,
         "fitted to monodisperse LAMMPS DEM (docs/dem.md 'Calibration', issue 17)",
         CALIBRATED_FREE,

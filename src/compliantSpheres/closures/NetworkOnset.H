@@ -14,7 +14,9 @@
         constants.networkOnsetWidth; with t = (phi - phic + w)/(2w),
           dc/dphi = t^2 (3 - 2t)   (the smoothstep),
           c = w t^3 (2 - t)        for |phi - phic| < w,
-        0 below phic - w and phi - phic above phic + w (c and dc/dphi are
+        0 below phic - w and phi - phic above phic + w, written
+          c = w t^3 (2 - t) + max(phi - phic - w, 0), t clipped to [0, 1]
+        (c and dc/dphi are
         continuous; c -> the sharp c as w -> 0).  In sheared frictional DEM
         part of the load rides on enduring contacts below the steady
         shear's phic (Chialvo, Sun & Sundaresan 2012; docs/dem.md
@@ -28,15 +30,21 @@
 #include "ClosureConstants.H"
 #include "ClosureTable.H"
 
+#include <algorithm>
+
 namespace compliantSpheres
 {
 
-//- One onset: name, c(delta = phi - phic, w) with dc/dphi in slope
-//  (nullptr: the sharp onset), whether c > 0 below phic, its source
+//- One onset: name, c(delta = phi - phic, w, 1/(2w)) with dc/dphi in
+//  slope, called where phi > phic - w (nullptr: the sharp onset), whether
+//  c > 0 below phic, its source
 struct NetworkOnsetClosure
 {
     const char* name;
-    double (*compaction)(double delta, double width, double& slope);
+    double (*compaction)
+    (
+        double delta, double width, double halfInverseWidth, double& slope
+    );
     bool reachesBelowPhic;
     const char* source;
 };
@@ -47,22 +55,20 @@ const char* const networkOnsetKeyword = "networkOnset";
 namespace networkOnsetClosures
 {
 
-inline double smoothstep(double delta, double width, double& slope)
+//- Branch-free (min, max): a branch on phi is mispredicted for fields
+//  without order (benchmarks/core_throughput.sh)
+inline double smoothstep
+(
+    double delta,
+    double width,
+    double halfInverseWidth,
+    double& slope
+)
 {
-    if (delta >= width)
-    {
-        slope = 1;
-        return delta;
-    }
-    if (delta <= -width)
-    {
-        slope = 0;
-        return 0;
-    }
-    const double t = 0.5*(1 + delta/width);
+    const double t = std::min(std::max(0.5 + delta*halfInverseWidth, 0.0), 1.0);
     const double t2 = t*t;
     slope = t2*(3 - 2*t);
-    return width*t2*t*(2 - t);
+    return width*t2*t*(2 - t) + std::max(delta - width, 0.0);
 }
 
 } // End namespace networkOnsetClosures

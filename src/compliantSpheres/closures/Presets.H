@@ -42,16 +42,15 @@ namespace presetConstants
 inline ClosureConstants calibrated()
 {
     ClosureConstants constants;
-    constants.radialDense = 0.9349110919650989;
-    constants.correlationCoefficient = 1.456190430515936;
-    constants.correlationExponent = 1.8133208515742338;
-    constants.correlationOnset = 0.36207531320064823;
-    constants.phicRough = 0.5543262569257765;
-    constants.phicFriction = 0.44243801348774614;
-    constants.networkRatioSmooth = 0.25819611560217814;
-    constants.networkRatioRough = 0.4550294087402101;
-    constants.contactDurationDivisor = 3.8217001472991825;
-    constants.networkOnsetWidth = 0.019627921145079382;
+    constants.radialDense = 0.8921349192790046;
+    constants.correlationCoefficient = 1.6792521125264164;
+    constants.correlationExponent = 1.8553144110780748;
+    constants.correlationOnset = 0.3772600548450554;
+    constants.phicRough = 0.5646653527579979;
+    constants.phicFriction = 0.33914673349658786;
+    constants.networkRatioSmooth = 0.2383328917775573;
+    constants.networkRatioRough = 0.4360427285992538;
+    constants.contactDurationDivisor = 4.106019216631623;
     return constants;
 }
 
@@ -67,7 +66,7 @@ const Preset presets[] =
     },
     {
         "calibrated", "ChialvoSundaresan2013Dense", "JenkinsZhang2002",
-        "jammingSaturated", "exponential", "exponential", "smoothstep",
+        "jammingSaturated", "exponential", "exponential", "sharp",
         presetConstants::calibrated(),
         "fitted to monodisperse LAMMPS DEM (docs/dem.md 'Calibration', issue 17)"
     },
