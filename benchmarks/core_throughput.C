@@ -8,9 +8,9 @@
         states again with the calibrated preset (closures/Presets.H), and the
         ratio of its cost per state to the default's (issue 17: <= 1.1), and of
         the calibrated preset with the default's g0 (seed) in place of its
-        ChialvoSundaresan2013Dense, and with the default's sharp network onset
-        in place of its smoothstep: the shares of the excess that are the
-        g0's and the onset's own arithmetic.  Each figure is the median of 5 repeats, the two models
+        ChialvoSundaresan2013Dense (the share of the excess that is the g0's
+        own arithmetic), and with the smoothstep network onset in place of
+        its sharp one (what that row would cost).  Each figure is the median of 5 repeats, the two models
         compared interleaved.
         Build and run: core_throughput.sh
 \*---------------------------------------------------------------------------*/
@@ -110,10 +110,10 @@ int main()
         benchmarkCore::material(), Effects::all(),
         Closures::select("seed", "", "", "", "calibrated")
     );
-    const Model calibratedSharpOnset
+    const Model calibratedSmoothOnset
     (
         benchmarkCore::material(), Effects::all(),
-        Closures::select("", "", "", "", "calibrated", "", "sharp")
+        Closures::select("", "", "", "", "calibrated", "", "smoothstep")
     );
 
     const std::size_t n = 1000000;
@@ -149,8 +149,8 @@ int main()
     );
     printCosts
     (
-        "calibrated preset with the sharp onset",
-        comparePresets(model, calibratedSharpOnset, phi, shearRate, divU, checksum)
+        "calibrated preset with the smoothstep onset",
+        comparePresets(model, calibratedSmoothOnset, phi, shearRate, divU, checksum)
     );
 
     // The same comparison on dense states only, phi uniform in [0.45, 0.64]
@@ -169,8 +169,8 @@ int main()
     );
     printCosts
     (
-        "dense states, calibrated preset with the sharp onset",
-        comparePresets(model, calibratedSharpOnset, phi, shearRate, divU, checksum)
+        "dense states, calibrated preset with the smoothstep onset",
+        comparePresets(model, calibratedSmoothOnset, phi, shearRate, divU, checksum)
     );
     std::printf("(checksum %.6g)\n", checksum);
     return 0;

@@ -883,8 +883,8 @@ void testErrors()
         // The smoothstep onset: p - p_sharp = (pi/8) E (c - max(phi - phic, 0)) with
         // c = w t^3 (2 - t), t = (phi - phic + w)/(2w), inside phic -+ w; the sharp
         // onset's p outside it; T unchanged (the elastic stresses do no work)
-        const Closures sharp = Closures::select("", "", "", "", "calibrated", "", "sharp");
-        const Closures smooth = Closures::select("", "", "", "", "calibrated");
+        const Closures sharp = Closures::select("", "", "", "", "calibrated");
+        const Closures smooth = Closures::select("", "", "", "", "calibrated", "", "smoothstep");
         const Model a(good, all, sharp), b(good, all, smooth);
         const double phic = a.criticalVolumeFraction();
         const double w = smooth.constants.networkOnsetWidth;

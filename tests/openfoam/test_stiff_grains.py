@@ -66,28 +66,45 @@ def test_glass_column_settles_at_its_own_stiffness(tmp_path: Path, foam_env: dic
     assert_at_rest_on_its_static_bed(scene, outcome, tmp_path / "glass", volume_error=1e-8, phi_error=1e-4)
 
 
+def calibrated_glass_column(tmp_path: Path, onset: str = "") -> Scene:
+    """The glass column with `closures = "calibrated"` (and the network onset named, if given)."""
+    text = (HARD_CASES / "glass_settling_column.toml").read_text()
+    extra = 'closures = "calibrated"\n' + (f'onset = "{onset}"\n' if onset else "")
+    text = text.replace('effects = "all"\n', 'effects = "all"\n' + extra)
+    path = tmp_path / "calibrated.toml"
+    path.write_text(text)
+    return load_scene(path)
+
+
 def test_glass_column_settles_with_the_calibrated_closures(tmp_path: Path, foam_env: dict) -> None:
     """The same column at glass's E with `closures = "calibrated"` (issue 17: the contact network's own
     μ_el makes ν's yield part ∝ 1/u', +∞ at u' = 0 under compression, where the kinetic η's stays
-    finite; ν_max caps it; the `smoothstep` network onset carries the bed from φc − w on): stable at
-    Δt = 1e-4 s, at rest on its static bed, which lies at the foot of the onset's ramp (φc(0.5) −
-    w = 0.5605 of the preset), mass kept to 1e-8."""
-    text = (HARD_CASES / "glass_settling_column.toml").read_text()
-    text = text.replace('effects = "all"\n', 'effects = "all"\nclosures = "calibrated"\n')
-    path = tmp_path / "calibrated.toml"
-    path.write_text(text)
-    scene = load_scene(path)
-    reference = scene.reference()
-    assert scene.model.closures == "calibrated" and reference.network_ratio is not None
+    finite; ν_max caps it): stable at Δt = 1e-4 s, at rest on its static bed (φc(0.5) = 0.5806 of
+    the preset), mass kept to 1e-8."""
+    scene = calibrated_glass_column(tmp_path)
+    assert scene.model.closures == "calibrated" and scene.reference().network_ratio is not None
     outcome = run_hard_case(scene, tmp_path / "glass")
-    log = (tmp_path / "glass" / "log.twoPhaseEulerFoam").read_text()
-    assert "networkStressRatio exponential" in log and "networkOnset smoothstep" in log
-    # Measured: volume +9.4e-9; bottom φ 0.56072 against the static bed's 0.56067; the bed spans
-    # 1.6e-4 of φ over its height. At the ramp's foot the network's stiffness is (π/8)E·3t², t ≈ 0.006
-    # (1e-4 of E's), so the bed creeps onto its profile under ν_max rather than springing to it:
-    # max |φ − φ_ref| 1.4e-3, 1.5e-4, 1.1e-4 at t = 0.1, 0.2, 0.3 s (with the sharp onset 2.3e-6)
+    assert "networkStressRatio exponential" in (tmp_path / "glass" / "log.twoPhaseEulerFoam").read_text()
+    # Measured: volume +2.8e-9, φ within 1.3e-6 of its static bed, bottom φ = 0.58054, 24 s
+    assert_at_rest_on_its_static_bed(scene, outcome, tmp_path / "glass", volume_error=1e-8, phi_error=1e-4)
+    assert outcome.fields.alpha.max() == pytest.approx(scene.reference().phic, abs=1e-4)
+
+
+def test_glass_column_settles_with_the_smoothstep_network_onset(tmp_path: Path, foam_env: dict) -> None:
+    """The calibrated column with `onset = "smoothstep"`: the contact network carries the bed from
+    φc − w on, where its stiffness (π/8)E·3t² is a small fraction of E's; stable at Δt = 1e-4 s, at
+    rest on its static bed at the foot of the onset's ramp, mass kept to 1e-8."""
+    scene = calibrated_glass_column(tmp_path, "smoothstep")
+    reference = scene.reference()
+    assert reference.closures.onset == "smoothstep"
+    outcome = run_hard_case(scene, tmp_path / "glass")
+    assert "networkOnset smoothstep" in (tmp_path / "glass" / "log.twoPhaseEulerFoam").read_text()
+    # Measured (w = 0.01): volume +8.7e-9, bottom φ 0.57075 against the static bed's 0.57069, 24 s.
+    # The bed spans ~1e-4 of φ over its height at the ramp's foot, where it creeps onto its profile
+    # under ν_max rather than springing to it: max |φ − φ_ref| 8.0e-3, 5.1e-5, 6.9e-5 at t = 0.1,
+    # 0.2, 0.3 s (with w = 0.0196 1.4e-3, 1.5e-4, 1.1e-4; with the sharp onset 1.3e-6)
     assert_at_rest_on_its_static_bed(scene, outcome, tmp_path / "glass", volume_error=1e-8, phi_error=2e-4)
-    densest = outcome.fields.alpha.max()  # the bottom: at the ramp's foot, far below φc = 0.5801
+    densest = outcome.fields.alpha.max()  # the bottom: at the ramp's foot, below φc
     assert reference.network_onset_phi < densest < reference.network_onset_phi + 5e-4
 
 

@@ -183,9 +183,9 @@ def test_exponential_network_carries_its_own_ratio_above_phic() -> None:
 def test_smoothstep_network_onset() -> None:
     """c = w t³(2 − t) over φc ± w (t = (φ − φc + w)/(2w)), the sharp c outside it; T unchanged; p, pPrime
     continuous at φc ± w; the sharp onset as w → 0; a bed at rest carried from φc − w on."""
-    sharp = Closures.of_preset("calibrated", onset="sharp")
-    smooth = Closures.of_preset("calibrated")
-    assert smooth.onset == "smoothstep"
+    sharp = Closures.of_preset("calibrated")
+    smooth = Closures.of_preset("calibrated", onset="smoothstep")
+    assert sharp.onset == "sharp"
     w = CALIBRATED.network_onset_width
     a, b = (dimensionless_model(1e5, 0.8, 0.3, closures=c) for c in (sharp, smooth))
     phic = a.phic
