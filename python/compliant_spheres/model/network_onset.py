@@ -13,7 +13,8 @@ default:
   sheared frictional DEM part of the load rides on enduring contacts already below the steady
   shear's φc (Chialvo, Sun & Sundaresan 2012, Phys. Rev. E 85, 021305, their transition between the
   inertial and the quasi-static regimes; docs/dem.md "Calibration" measures it on this project's
-  DEM), where the sharp onset has no elastic stress at all.
+  DEM), where the sharp onset has no elastic stress at all. The `calibrated` preset keeps `sharp`:
+  the smoothstep's cost per state and its overshoot at large κ* (docs/dem.md "Calibration").
 """
 
 from __future__ import annotations
@@ -47,7 +48,7 @@ NETWORK_ONSETS: dict[str, OnsetClosure] = {
     "smoothstep": OnsetClosure(
         _smoothstep,
         True,
-        "the network sets in over phic +- w, dp_el/dphi = (pi/8) E smoothstep (fitted to DEM, issue 17)",
+        "the network sets in over phic +- w, dp_el/dphi = (pi/8) E smoothstep (tried on DEM, issue 17)",
     ),
 }
 ONSET_MODELS: tuple[str, ...] = tuple(NETWORK_ONSETS)

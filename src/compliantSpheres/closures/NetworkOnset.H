@@ -16,11 +16,12 @@
           c = w t^3 (2 - t)        for |phi - phic| < w,
         0 below phic - w and phi - phic above phic + w, written
           c = w t^3 (2 - t) + max(phi - phic - w, 0), t clipped to [0, 1]
-        (c and dc/dphi are
-        continuous; c -> the sharp c as w -> 0).  In sheared frictional DEM
+        (c and dc/dphi are continuous; c -> the sharp c as w -> 0).  In
+        sheared frictional DEM
         part of the load rides on enduring contacts below the steady
         shear's phic (Chialvo, Sun & Sundaresan 2012; docs/dem.md
-        "Calibration").  The Python twin is
+        "Calibration"; the calibrated preset keeps sharp: the row's cost
+        per state and its overshoot at large kappa*).  The Python twin is
         compliant_spheres.model.network_onset.
 \*---------------------------------------------------------------------------*/
 
@@ -83,7 +84,7 @@ const NetworkOnsetClosure networkOnsets[] =
     },
     {
         "smoothstep", networkOnsetClosures::smoothstep, true,
-        "the network sets in over phic +- w, dp_el/dphi = (pi/8) E smoothstep (fitted to DEM, issue 17)"
+        "the network sets in over phic +- w, dp_el/dphi = (pi/8) E smoothstep (tried on DEM, issue 17)"
     },
 };
 
