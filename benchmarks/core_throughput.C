@@ -20,6 +20,7 @@
 #include <cmath>
 #include <cstdio>
 #include <random>
+#include <string>
 #include <vector>
 
 namespace
@@ -142,16 +143,20 @@ int main()
         full.calibratedShear, full.shear/full.calibratedShear,
         full.calibratedCompressible, full.compressible/full.calibratedCompressible
     );
-    printCosts
-    (
-        "calibrated preset with the seed g0",
-        comparePresets(model, calibratedSeedG0, phi, shearRate, divU, checksum)
-    );
-    printCosts
-    (
-        "calibrated preset with the smoothstep onset",
-        comparePresets(model, calibratedSmoothOnset, phi, shearRate, divU, checksum)
-    );
+    // The calibrated preset with one family changed, to attribute its cost
+    const struct { const char* change; const Model* model; } variants[] =
+    {
+        {"with the seed g0", &calibratedSeedG0},
+        {"with the smoothstep onset", &calibratedSmoothOnset},
+    };
+    for (const auto& variant : variants)
+    {
+        printCosts
+        (
+            (std::string("calibrated preset ") + variant.change).c_str(),
+            comparePresets(model, *variant.model, phi, shearRate, divU, checksum)
+        );
+    }
 
     // The same comparison on dense states only, phi uniform in [0.45, 0.64]
     // (the range of issue 17's targets and of dense CFD cells)
@@ -162,16 +167,14 @@ int main()
         "dense states (0.45 <= phi <= 0.64), calibrated preset",
         comparePresets(model, calibrated, phi, shearRate, divU, checksum)
     );
-    printCosts
-    (
-        "dense states, calibrated preset with the seed g0",
-        comparePresets(model, calibratedSeedG0, phi, shearRate, divU, checksum)
-    );
-    printCosts
-    (
-        "dense states, calibrated preset with the smoothstep onset",
-        comparePresets(model, calibratedSmoothOnset, phi, shearRate, divU, checksum)
-    );
+    for (const auto& variant : variants)
+    {
+        printCosts
+        (
+            (std::string("dense states, calibrated preset ") + variant.change).c_str(),
+            comparePresets(model, *variant.model, phi, shearRate, divU, checksum)
+        );
+    }
     std::printf("(checksum %.6g)\n", checksum);
     return 0;
 }

@@ -3,12 +3,11 @@
 # reduced settings (N = 1000, 3 + 12 units of strain, 6 blocks of 2), one point at a time,
 # serial lmp under nice.  Each pair's points go to results/dem-cal/e<e>_mu<mu>/ (resumable).
 # Phase 5 runs (e, mu) = (0.8, 0.2), (0.8, 0.4): the first validation pairs, chosen before any of
-# their points was run; since validated once, they are calibration data.  Phase 6 runs the
-# current validation pairs, (0.7, 0.4) and (0.9, 0.2), chosen and run (results unread) before the
-# refit on phases 1-5 was written into both codes, never fitted (docs/dem.md "Calibration").
-# Phases 7 and 8 validated the next two refits the same way; phase 9 validates the network onset
-# closure, on pairs off the 0.1 grid (all of its interior pairs are calibration data by now);
-# phase 10 validates the preset refitted with the sharp onset on phases 1-9.
+# their points was run; since validated once, they are calibration data.  Phases 6-9 validated
+# the following refits the same way (chosen and run, results unread, before each refit was written
+# into both codes; docs/dem.md "Calibration"), phase 9 the network-onset preset on pairs off the
+# 0.1 grid (all of its interior pairs were calibration data by then).  Phase 10 runs the current
+# validation pairs, those of the shipped preset (the sharp onset refitted on phases 1-9).
 # Usage: tools/dem_calibration_grid.sh [phase ...]   (phases: 1-10; default 1-4)
 set -e
 cd "$(dirname "$0")/.."

@@ -114,10 +114,10 @@ def handle(args: argparse.Namespace) -> int:
                 }
             )
         inside = [r for r in rows if r["target"] != "(outside range)"]
-        near = sum(r["target"] == "MISSED" and r["met_within_dem_error"] for r in inside)
+        within_error = sum(r["target"] == "MISSED" and r["met_within_dem_error"] for r in inside)
         print(
             f"targets met at {sum(r['target'] == 'met' for r in inside)}/{len(inside)} points in range"
-            + (f"; {near} more within the DEM's standard error" if near else "")
+            + (f"; {within_error} more within the DEM's standard error" if within_error else "")
         )
         tables[title.split()[0]] = rows
     if args.cross_validate:
