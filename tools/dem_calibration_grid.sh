@@ -1,5 +1,5 @@
 #!/bin/sh
-# The DEM points of issue 17's calibration (docs/dem.md "Calibration"): ten (e, mu) pairs,
+# The DEM points of issue 17's calibration (docs/dem.md "Calibration"): twenty-four (e, mu) pairs,
 # reduced settings (N = 1000, 3 + 12 units of strain, 6 blocks of 2), one point at a time,
 # serial lmp under nice.  Each pair's points go to results/dem-cal/e<e>_mu<mu>/ (resumable).
 # Phase 5 runs (e, mu) = (0.8, 0.2), (0.8, 0.4): the first validation pairs, chosen before any of
@@ -7,8 +7,11 @@
 # the following refits the same way (chosen and run, results unread, before each refit was written
 # into both codes; docs/dem.md "Calibration"), phase 9 the network-onset preset on pairs off the
 # 0.1 grid (all of its interior pairs were calibration data by then).  Phase 10 runs the current
-# validation pairs, those of the shipped preset (the sharp onset refitted on phases 1-9).
-# Usage: tools/dem_calibration_grid.sh [phase ...]   (phases: 1-10; default 1-4)
+# validation pairs of the shipped preset (the sharp onset refitted on phases 1-9); phase 11 a
+# second fresh set for the same constants, chosen before any of its points was run (μ = 0.35 and
+# e = 0.85 at μ = 0.15 had never been run); phase 12 the preset refitted on phases 1-11 with the
+# fit's quartic term (docs/dem.md "Calibration").
+# Usage: tools/dem_calibration_grid.sh [phase ...]   (phases: 1-12; default 1-4)
 set -e
 cd "$(dirname "$0")/.."
 cs=".venv/bin/compliant-spheres"
@@ -40,6 +43,8 @@ for phase in ${*:-1 2 3 4}; do
         8) validate 0.8 0.1 0.58 0.8 0.3 0.60 0.8 0.5 0.56; continue ;;
         9) validate 0.75 0.15 0.58 0.85 0.25 0.60 0.75 0.45 0.56; continue ;;
         10) validate 0.75 0.25 0.60 0.85 0.45 0.58 0.8 0.15 0.56; continue ;;
+        11) validate 0.85 0.15 0.60 0.75 0.35 0.58 0.85 0.35 0.56; continue ;;
+        12) validate 0.7 0.35 0.58 0.9 0.15 0.60 0.8 0.45 0.56; continue ;;
     esac
     for pair in $pairs; do
         e=${pair%,*}; mu=${pair#*,}

@@ -16,7 +16,8 @@ def register(commands: argparse._SubParsersAction) -> None:
         help="fit the free constants of a closure preset to DEM points and validate on held-out points",
         description="Reads DEM points (folders of `compliant-spheres dem` results.json, searched recursively,"
         " or points CSV files), leaves out the held-out (e, mu) pairs and phi values, fits the preset's free "
-        "constants to the rest (least squares of ln(model/DEM) of p*, s* and 4 ln of s/p) and prints the "
+        "constants to the rest (residuals r: ln(model/DEM) of p*, s* and 4 ln of s/p; minimising "
+        "sum r^2 (1 + (r/ln 1.5)^2), least squares that weigh misses of the targets more) and prints the "
         "constants, the residuals of the fitted points and the model/DEM ratios of the held-out points "
         "with the targets (p*, s* within 1.5x, s/p within 10 %, at 0.50 <= phi <= 0.62, kappa* >= 1e3).",
     )
@@ -82,7 +83,7 @@ def handle(args: argparse.Namespace) -> int:
     for name in free:
         print(f"  {name} = {getattr(fit.constants, name):.6g}")
 
-    tables = {}
+    tables: dict[str, list] = {"fitted": [], "held": []}  # both in the JSON, empty or not
     for title, group in (("fitted", fitted), ("held out (validation)", held)):
         if not group:
             continue

@@ -1,10 +1,14 @@
 """Fitting a preset's free constants to DEM points (`compliant-spheres calibrate`, docs/dem.md).
 
 The points are the averages of `compliant-spheres dem` (results.json folders) or their small
-stored form (a CSV of POINT_COLUMNS, docs/dem-calibration/points.csv). The fit minimises, over the
-fitted points, the squared log-ratios model/DEM of p* and s* plus RATIO_WEIGHT² times that of s/p
-(the targets are 1.5× for the stresses and 10 % for s/p: ln 1.5 ≈ 4 ln 1.1), with the constants in
-their bounds (scipy's trust-region reflective least squares). Held-out points are never seen by it.
+stored form (a CSV of POINT_COLUMNS, docs/dem-calibration/points.csv). Each point has three
+residuals r: the log-ratios model/DEM of p* and s*, and RATIO_WEIGHT times that of s/p (the targets
+are 1.5× for the stresses and 10 % for s/p: ln 1.5 ≈ 4 ln 1.1, so |r| = ln 1.5 is a target's edge
+for all three). The fit minimises Σ r²(1 + (r/ln 1.5)²) over the fitted points, with the constants
+in their bounds (scipy's trust-region reflective least squares): least squares plus a quartic term
+that takes over at the targets' edge, because the targets bound the largest residual, not the
+mean square (docs/dem.md "Calibration": it meets 4 more of 359 points in cross-validation than
+plain least squares). Held-out points are never seen by it.
 """
 
 from __future__ import annotations
@@ -12,6 +16,7 @@ from __future__ import annotations
 import csv
 import dataclasses
 import json
+import math
 from collections.abc import Callable, Iterable, Sequence
 from dataclasses import dataclass
 from pathlib import Path
@@ -58,6 +63,8 @@ FREE_CONSTANTS: dict[str, tuple[float, float, float]] = {
 RATIO_WEIGHT = 4.0
 # The targets of issue 17 (held-out points, 0.50 <= phi <= 0.62, kappa* >= 1e3)
 STRESS_FACTOR, RATIO_TOLERANCE = 1.5, 0.10
+# The residual at a target's edge, where the fit's quartic term equals its square
+TARGET_EDGE = math.log(STRESS_FACTOR)
 TARGET_PHI, TARGET_KAPPA = (0.50 - 1e-9, 0.62 + 1e-9), 1e3
 
 
@@ -201,9 +208,14 @@ def residuals(points: Sequence[DemPoint], preset: str | Closures, constants: Clo
     return (logs * np.array([1.0, 1.0, RATIO_WEIGHT])).ravel()
 
 
+def objective_residuals(r: np.ndarray) -> np.ndarray:
+    """r (1 + (r/ln 1.5)²)^½: their squares sum to the fit's objective Σ r²(1 + (r/ln 1.5)²)."""
+    return r * np.sqrt(1.0 + (r / TARGET_EDGE) ** 2)
+
+
 @dataclass(frozen=True)
 class Fit:
-    """The fitted constants, the cost ½Σr² and the rms residual at the optimum, and the evaluations."""
+    """The fitted constants, the objective ½Σr²(1 + (r/ln 1.5)²) and rms r at the optimum, the evaluations."""
 
     constants: ClosureConstants
     cost: float
@@ -238,13 +250,14 @@ def fit_constants(
         """The residual vector (NaN-safe: an inadmissible state counts as a large residual)."""
         if progress is not None:
             progress()
-        r = residuals(points, preset, constants_of(values))
+        r = objective_residuals(residuals(points, preset, constants_of(values)))
         return np.where(np.isfinite(r), r, 10.0)
 
     solution = least_squares(fun, start, bounds=(low, high), x_scale="jac", xtol=1e-10, ftol=1e-10)
     best = constants_of(solution.x)
     r = residuals(points, preset, best)
-    return Fit(best, float(0.5 * r @ r), float(np.sqrt(np.mean(r**2))), int(solution.nfev))
+    weighted = objective_residuals(r)
+    return Fit(best, float(0.5 * weighted @ weighted), float(np.sqrt(np.mean(r**2))), int(solution.nfev))
 
 
 def ratio_table(

@@ -29,15 +29,15 @@ class Preset(NamedTuple):
 
 
 CALIBRATED_CONSTANTS = ClosureConstants(  # `compliant-spheres calibrate` (docs/dem-calibration/fit.json)
-    radial_dense=0.8921349192790046,
-    correlation_coefficient=1.6792521125264164,
-    correlation_exponent=1.8553144110780748,
-    correlation_onset=0.3772600548450554,
-    phic_rough=0.5646653527579979,
-    phic_friction=0.33914673349658786,
-    network_ratio_smooth=0.2383328917775573,
-    network_ratio_rough=0.4360427285992538,
-    contact_duration_divisor=4.106019216631623,
+    radial_dense=0.8715529698940092,
+    correlation_coefficient=1.448964850011693,
+    correlation_exponent=1.721513851392541,
+    correlation_onset=0.37084623120384574,
+    phic_rough=0.5663628383561626,
+    phic_friction=0.3220997765638687,
+    network_ratio_smooth=0.24306967955249928,
+    network_ratio_rough=0.43101516670574186,
+    contact_duration_divisor=4.175647444882774,
 )
 
 CALIBRATED_FREE = (

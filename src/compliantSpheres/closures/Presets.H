@@ -42,15 +42,15 @@ namespace presetConstants
 inline ClosureConstants calibrated()
 {
     ClosureConstants constants;
-    constants.radialDense = 0.8921349192790046;
-    constants.correlationCoefficient = 1.6792521125264164;
-    constants.correlationExponent = 1.8553144110780748;
-    constants.correlationOnset = 0.3772600548450554;
-    constants.phicRough = 0.5646653527579979;
-    constants.phicFriction = 0.33914673349658786;
-    constants.networkRatioSmooth = 0.2383328917775573;
-    constants.networkRatioRough = 0.4360427285992538;
-    constants.contactDurationDivisor = 4.106019216631623;
+    constants.radialDense = 0.8715529698940092;
+    constants.correlationCoefficient = 1.448964850011693;
+    constants.correlationExponent = 1.721513851392541;
+    constants.correlationOnset = 0.37084623120384574;
+    constants.phicRough = 0.5663628383561626;
+    constants.phicFriction = 0.3220997765638687;
+    constants.networkRatioSmooth = 0.24306967955249928;
+    constants.networkRatioRough = 0.43101516670574186;
+    constants.contactDurationDivisor = 4.175647444882774;
     return constants;
 }
 
