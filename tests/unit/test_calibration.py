@@ -5,6 +5,7 @@ from __future__ import annotations
 
 import dataclasses
 import json
+import math
 import subprocess
 import sys
 from pathlib import Path
@@ -73,6 +74,14 @@ def test_held_out_points_are_never_fitted() -> None:
         ValueError, match=r"--hold-out = '0.7-0.3' is out of range; admissible: comma-separated"
     ):
         cal.parse_pairs("0.7-0.3")
+
+
+def test_the_fit_weighs_residuals_beyond_the_targets_edge_quartically() -> None:
+    """Σ r²(1 + (r/ln 1.5)²): r itself for small r, √2 r at the edge ln 1.5, √5 r at twice it."""
+    edge = math.log(1.5)
+    r = np.array([1e-6, edge, -2.0 * edge])
+    expected = [1e-6, math.sqrt(2.0) * edge, -2.0 * math.sqrt(5.0) * edge]
+    assert cal.objective_residuals(r) == pytest.approx(expected)
 
 
 def test_targets_are_judged_as_the_issue_states() -> None:
