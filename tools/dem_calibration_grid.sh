@@ -6,11 +6,10 @@
 # their points was run; since validated once, they are calibration data.  Phases 6-9 validated
 # the following refits the same way (chosen and run, results unread, before each refit was written
 # into both codes; docs/dem.md "Calibration"), phase 9 the network-onset preset on pairs off the
-# 0.1 grid (all of its interior pairs were calibration data by then).  Phase 10 runs the current
-# validation pairs of the shipped preset (the sharp onset refitted on phases 1-9); phase 11 a
-# second fresh set for the same constants, chosen before any of its points was run (μ = 0.35 and
-# e = 0.85 at μ = 0.15 had never been run); phase 12 the preset refitted on phases 1-11 with the
-# fit's quartic term (docs/dem.md "Calibration").
+# 0.1 grid (all of its interior pairs were calibration data by then), phase 10 the sharp onset
+# refitted on phases 1-9, phase 11 the same constants again (mu = 0.35, and e = 0.85 at
+# mu = 0.15, had never been run).  Phase 12 runs the current validation pairs, those of the
+# shipped preset (refitted on phases 1-11 with the fit's quartic term).
 # Usage: tools/dem_calibration_grid.sh [phase ...]   (phases: 1-12; default 1-4)
 set -e
 cd "$(dirname "$0")/.."
