@@ -79,13 +79,14 @@ def calibrated_glass_column(tmp_path: Path, onset: str = "") -> Scene:
 def test_glass_column_settles_with_the_calibrated_closures(tmp_path: Path, foam_env: dict) -> None:
     """The same column at glass's E with `closures = "calibrated"` (issue 17: the contact network's own
     μ_el makes ν's yield part ∝ 1/u', +∞ at u' = 0 under compression, where the kinetic η's stays
-    finite; ν_max caps it): stable at Δt = 1e-4 s, at rest on its static bed (φc(0.5) = 0.5806 of
+    finite; ν_max caps it): stable at Δt = 1e-4 s, at rest on its static bed (φc(0.5) = 0.5807 of
     the preset), mass kept to 1e-8."""
     scene = calibrated_glass_column(tmp_path)
     assert scene.model.closures == "calibrated" and scene.reference().network_ratio is not None
     outcome = run_hard_case(scene, tmp_path / "glass")
     assert "networkStressRatio exponential" in (tmp_path / "glass" / "log.twoPhaseEulerFoam").read_text()
-    # Measured: volume +2.8e-9, φ within 1.3e-6 of its static bed, bottom φ = 0.58054, 24 s
+    # Measured (the constants of 4ae3319): volume +9.2e-10, φ within 3.2e-6 of its static bed,
+    # bottom φ = 0.58069, 24 s
     assert_at_rest_on_its_static_bed(scene, outcome, tmp_path / "glass", volume_error=1e-8, phi_error=1e-4)
     assert outcome.fields.alpha.max() == pytest.approx(scene.reference().phic, abs=1e-4)
 
@@ -99,10 +100,11 @@ def test_glass_column_settles_with_the_smoothstep_network_onset(tmp_path: Path, 
     assert reference.closures.onset == "smoothstep"
     outcome = run_hard_case(scene, tmp_path / "glass")
     assert "networkOnset smoothstep" in (tmp_path / "glass" / "log.twoPhaseEulerFoam").read_text()
-    # Measured (w = 0.01): volume +8.7e-9, bottom φ 0.57075 against the static bed's 0.57069, 24 s.
-    # The bed spans ~1e-4 of φ over its height at the ramp's foot, where it creeps onto its profile
-    # under ν_max rather than springing to it: max |φ − φ_ref| 8.0e-3, 5.1e-5, 6.9e-5 at t = 0.1,
-    # 0.2, 0.3 s (with w = 0.0196 1.4e-3, 1.5e-4, 1.1e-4; with the sharp onset 1.3e-6)
+    # Measured (w = 0.01, the constants of 4ae3319): volume −7.5e-9, bottom φ 0.57089 (φc − w =
+    # 0.57069), max |φ − φ_ref| 7.8e-5 at the end, 24 s. The bed spans ~1e-4 of φ over its height at
+    # the ramp's foot, where it creeps onto its profile under ν_max rather than springing to it
+    # (set 10's constants: max |φ − φ_ref| 8.0e-3, 5.1e-5, 6.9e-5 at t = 0.1, 0.2, 0.3 s; with the
+    # sharp onset 1.3e-6)
     assert_at_rest_on_its_static_bed(scene, outcome, tmp_path / "glass", volume_error=1e-8, phi_error=2e-4)
     densest = outcome.fields.alpha.max()  # the bottom: at the ramp's foot, below φc
     assert reference.network_onset_phi < densest < reference.network_onset_phi + 5e-4
