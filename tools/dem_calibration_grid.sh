@@ -9,8 +9,9 @@
 # 0.1 grid (all of its interior pairs were calibration data by then), phase 10 the sharp onset
 # refitted on phases 1-9, phase 11 the same constants again (mu = 0.35, and e = 0.85 at
 # mu = 0.15, had never been run).  Phase 12 runs the current validation pairs, those of the
-# shipped preset (refitted on phases 1-11 with the fit's quartic term).
-# Usage: tools/dem_calibration_grid.sh [phase ...]   (phases: 1-12; default 1-4)
+# preset refitted on phases 1-11 with the fit's quartic term.  Phase 13 validates the shipped
+# preset (the softened correlation length, refitted on phases 1-12 and the production reruns).
+# Usage: tools/dem_calibration_grid.sh [phase ...]   (phases: 1-13; default 1-4)
 set -e
 cd "$(dirname "$0")/.."
 cs=".venv/bin/compliant-spheres"
@@ -44,6 +45,7 @@ for phase in ${*:-1 2 3 4}; do
         10) validate 0.75 0.25 0.60 0.85 0.45 0.58 0.8 0.15 0.56; continue ;;
         11) validate 0.85 0.15 0.60 0.75 0.35 0.58 0.85 0.35 0.56; continue ;;
         12) validate 0.7 0.35 0.58 0.9 0.15 0.60 0.8 0.45 0.56; continue ;;
+        13) validate 0.85 0.1 0.60 0.7 0.15 0.58 0.9 0.25 0.56; continue ;;
     esac
     for pair in $pairs; do
         e=${pair%,*}; mu=${pair#*,}

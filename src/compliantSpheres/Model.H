@@ -249,14 +249,14 @@ public:
         //- c_eta = 4J/(5 sqrt(pi)(1+eps)); s/p = c_eta sigma u'/T^(1/2)
         double stressRatioFactor() const { return stress_.stressRatio; }
 
-        //- B at phi (with the rcp limiter; 1 with correlation off)
-        double correlationBracket(double phi) const
+        //- B at phi and u' (with the rcp limiter; 1 with correlation off)
+        double correlationBracket(double phi, double shearRate = 0) const
         {
             if (!effects_.correlation) return 1;
             return closures_.correlation->bracket
             (
                 phi > rcpLimit_ ? rcpLimit_ : phi, phic_, correlationSlope_,
-                closures_.constants
+                contactDuration_*shearRate, closures_.constants
             );
         }
 
@@ -307,7 +307,8 @@ public:
                 }
                 bracket = closures_.correlation->bracket
                 (
-                    phiB, phic_, correlationSlope_, closures_.constants
+                    phiB, phic_, correlationSlope_, contactDuration_*shearRate,
+                    closures_.constants
                 );
             }
 

@@ -714,7 +714,7 @@ void testLimiters()
     check
     (
         relativeDifference(full.evaluate(0.2, 1, 0).L, 1) < 1e-15
-     && relativeDifference(full.evaluate(0.6, 1, 0).L, full.correlationBracket(0.6)) < 1e-14,
+     && relativeDifference(full.evaluate(0.6, 1, 0).L, full.correlationBracket(0.6, 1)) < 1e-14,
         "simple shear: L = B sigma"
     );
 }

@@ -29,6 +29,7 @@ def register(commands: argparse._SubParsersAction) -> None:
     parser.add_argument(
         "--radial", default="", help="replace the preset's radial distribution (a structure to try)"
     )
+    parser.add_argument("--correlation", default="", help="replace the preset's correlation length (likewise)")
     parser.add_argument("--network", default="", help="replace the preset's network stress ratio (likewise)")
     parser.add_argument("--onset", default="", help="replace the preset's network onset (likewise)")
     parser.add_argument(
@@ -52,9 +53,15 @@ def handle(args: argparse.Namespace) -> int:
     check_preset(args.preset)
     pairs = cal.parse_pairs(args.hold_out)
     # a structure to try: the preset with a family replaced (else the preset by name)
-    overridden = args.radial or args.network or args.onset
+    overridden = args.radial or args.correlation or args.network or args.onset
     model = (
-        Closures.of_preset(args.preset, radial=args.radial, network=args.network, onset=args.onset)
+        Closures.of_preset(
+            args.preset,
+            radial=args.radial,
+            correlation=args.correlation,
+            network=args.network,
+            onset=args.onset,
+        )
         if overridden
         else args.preset
     )
@@ -66,13 +73,15 @@ def handle(args: argparse.Namespace) -> int:
             raise ValueError(
                 f"--free {name!r} is out of range; admissible: {' or '.join(cal.FREE_CONSTANTS)}"
             )
-    points = cal.read_points(args.points)
+    every = cal.read_points(args.points)
+    if args.write_points:
+        print(f"points: {cal.write_points_csv(every, args.write_points)}")
+    points = cal.largest_runs(every)  # a state rerun with more spheres counts once, by that run
     held = [p for p in points if cal.is_held_out(p, pairs, args.hold_out_phi)]
     fitted = [p for p in points if not cal.is_held_out(p, pairs, args.hold_out_phi)]
-    if args.write_points:
-        print(f"points: {cal.write_points_csv(points, args.write_points)}")
     print(
-        f"calibrate: {len(points)} points, {len(fitted)} fitted, {len(held)} held out; preset {args.preset}"
+        f"calibrate: {len(points)} points ({len(every) - len(points)} superseded by larger runs),"
+        f" {len(fitted)} fitted, {len(held)} held out; preset {args.preset}"
     )
 
     from tqdm import tqdm

@@ -59,6 +59,7 @@ FREE_CONSTANTS: dict[str, tuple[float, float, float]] = {
     "network_ratio_rough": (0.05, 1.0, 0.4),
     "contact_duration_divisor": (0.5, 20.0, 5.0),
     "network_onset_width": (1e-4, 0.05, 0.01),
+    "correlation_softening": (0.0, 20.0, 3.0),
 }
 RATIO_WEIGHT = 4.0
 # The targets of issue 17 (held-out points, 0.50 <= phi <= 0.62, kappa* >= 1e3)
@@ -124,6 +125,18 @@ def read_points(sources: Iterable[Path]) -> list[DemPoint]:
         else:
             raise out_of_range("points", str(source), "a points CSV or a folder of `dem` points")
     return sorted(set(points), key=lambda p: (p.e, p.mu, p.kappa_star, p.phi, p.particles))
+
+
+def largest_runs(points: Iterable[DemPoint]) -> list[DemPoint]:
+    """One point per state (e, μ, κ*, φ): the run with the most spheres, sorted.
+
+    Why: near φc the smaller systems are biased by more than their error bars (docs/dem.md
+    "Calibration", the production reruns), so a state rerun with more spheres is judged by that run.
+    """
+    largest: dict[tuple[float, float, float, float], DemPoint] = {}
+    for point in sorted(set(points), key=lambda p: (p.e, p.mu, p.kappa_star, p.phi, p.particles)):
+        largest[(point.e, point.mu, point.kappa_star, point.phi)] = point
+    return list(largest.values())
 
 
 def read_points_csv(path: Path) -> list[DemPoint]:

@@ -29,28 +29,42 @@ def limited_volume_fraction(phi: np.ndarray, rcp_gap: float) -> np.ndarray:
     return np.minimum(phi, RANDOM_CLOSE_PACKING - rcp_gap)
 
 
-def _berzi_vescovi(phi_b: np.ndarray, phic: float, slope: float, constants: ClosureConstants) -> np.ndarray:
+def _berzi_vescovi(
+    phi_b: np.ndarray, phic: float, slope: float, constants: ClosureConstants, contact_shear=0.0
+) -> np.ndarray:
     """B = 1 + k(1−ε)^n(φ−φ0)/(0.64−φ) above φ0 (0.49 in MODEL.md), else 1; slope = k(1−ε)^n."""
     onset = constants.correlation_onset
     return np.where(phi_b > onset, 1.0 + slope * (phi_b - onset) / (RANDOM_CLOSE_PACKING - phi_b), 1.0)
 
 
-def _saturating(phi_b: np.ndarray, phic: float, slope: float, constants: ClosureConstants) -> np.ndarray:
+def _saturating(
+    phi_b: np.ndarray, phic: float, slope: float, constants: ClosureConstants, contact_shear=0.0
+) -> np.ndarray:
     """B = min(B_BV, B∞): clusters stop growing at L∞ = B∞ σ, so s/p stays finite at rcp."""
     return np.minimum(_berzi_vescovi(phi_b, phic, slope, constants), constants.correlation_limit)
 
 
 def _jamming_saturated(
-    phi_b: np.ndarray, phic: float, slope: float, constants: ClosureConstants
+    phi_b: np.ndarray, phic: float, slope: float, constants: ClosureConstants, contact_shear=0.0
 ) -> np.ndarray:
     """B = B_BV(min(φ, φc)): clusters stop growing where the contact network spans the flow."""
     return _berzi_vescovi(np.minimum(phi_b, phic), phic, slope, constants)
 
 
-class CorrelationClosure(NamedTuple):
-    """One correlation bracket B(φ_B, φc, k(1−ε), constants) and where it comes from."""
+def _softened_jamming_saturated(
+    phi_b: np.ndarray, phic: float, slope: float, constants: ClosureConstants, contact_shear=0.0
+) -> np.ndarray:
+    """B = B_BV(min(φ, φc)(1 − a τc u')⁺): jammingSaturated at the compliant spheres' effective φ."""
+    # φ(1 − δ/σ)³ ≈ φ(1 − 3δ/σ) with the overlap δ = σu'τc of neighbours one diameter apart in
+    # shear during a contact (a = 3; docs/model-notes.md); ⁺ keeps it ≥ 0 for very soft spheres.
+    shrink = np.maximum(0.0, 1.0 - constants.correlation_softening * np.asarray(contact_shear))
+    return _berzi_vescovi(np.minimum(phi_b, phic) * shrink, phic, slope, constants)
 
-    bracket: Callable[[np.ndarray, float, float, ClosureConstants], np.ndarray]
+
+class CorrelationClosure(NamedTuple):
+    """One correlation bracket B(φ_B, φc, k(1−ε), constants, τc u') and where it comes from."""
+
+    bracket: Callable[..., np.ndarray]
     source: str
 
 
@@ -63,6 +77,10 @@ CORRELATION_LENGTHS: dict[str, CorrelationClosure] = {
     ),
     "jammingSaturated": CorrelationClosure(
         _jamming_saturated, "Berzi & Vescovi 2015 held at phic above it (docs/model-notes.md; issue 17)"
+    ),
+    "softenedJammingSaturated": CorrelationClosure(
+        _softened_jamming_saturated,
+        "jammingSaturated at the effective phi(1 - 3 u' tauc) of compliant spheres (docs/model-notes.md)",
     ),
 }
 CORRELATION_MODELS: tuple[str, ...] = tuple(CORRELATION_LENGTHS)
@@ -87,14 +105,15 @@ def correlation_bracket(
     model: str = DEFAULT_CORRELATION,
     constants: ClosureConstants = LITERATURE,
     phic: float = 0.587,
+    contact_shear: np.ndarray | float = 0.0,
 ) -> np.ndarray:
-    """B of the named closure at min(φ, 0.64 − δ) (1 with the effect off); φc for jammingSaturated."""
+    """B of the named closure at min(φ, 0.64 − δ) (1 with the effect off); φc, τc u' for those using them."""
     phi = np.asarray(phi, dtype=float)
     if not correlation:
         return np.ones_like(phi)
     phi_b = limited_volume_fraction(phi, rcp_gap)
     closure = CORRELATION_LENGTHS[check_correlation_model(model)]
-    return closure.bracket(phi_b, phic, correlation_slope(epsilon, constants), constants)
+    return closure.bracket(phi_b, phic, correlation_slope(epsilon, constants), constants, contact_shear)
 
 
 def correlation_factor(temperature_coeff: float, bracket: np.ndarray) -> np.ndarray:

@@ -29,15 +29,15 @@ class Preset(NamedTuple):
 
 
 CALIBRATED_CONSTANTS = ClosureConstants(  # `compliant-spheres calibrate` (docs/dem-calibration/fit.json)
-    radial_dense=0.8715529698940092,
-    correlation_coefficient=1.448964850011693,
-    correlation_exponent=1.721513851392541,
-    correlation_onset=0.37084623120384574,
-    phic_rough=0.5663628383561626,
-    phic_friction=0.3220997765638687,
-    network_ratio_smooth=0.24306967955249928,
-    network_ratio_rough=0.43101516670574186,
-    contact_duration_divisor=4.175647444882774,
+    radial_dense=0.8694852213647606,
+    correlation_coefficient=2.0687686000473393,
+    correlation_exponent=1.790223915380898,
+    correlation_onset=0.40131859505385736,
+    phic_rough=0.5656630131069,
+    phic_friction=0.33448740433650215,
+    network_ratio_smooth=0.23480762022187596,
+    network_ratio_rough=0.43748000549394056,
+    contact_duration_divisor=4.246038001470654,
 )
 
 CALIBRATED_FREE = (
@@ -66,7 +66,7 @@ PRESETS: dict[str, Preset] = {
     "calibrated": Preset(
         "ChialvoSundaresan2013Dense",
         "JenkinsZhang2002",
-        "jammingSaturated",
+        "softenedJammingSaturated",
         "exponential",
         "exponential",
         "sharp",

@@ -150,6 +150,7 @@ class CompliantSpheres:
             closures.correlation,
             closures.constants,
             self.phic,
+            self.contact_duration * shear_rate,
         )
         factor = correlation_factor(self.temperature_coefficient, bracket)
         solution = solve_fluctuation_velocity(

@@ -49,6 +49,10 @@ struct ClosureConstants
     //- w of the smoothstep network onset over phic -+ w (a round value)
     double networkOnsetWidth = 0.01;
 
+    //- a of softenedJammingSaturated's phi (1 - a tauc u') (3: the first
+    //  order of phi (1 - delta/sigma)^3 with the overlap delta = sigma u' tauc)
+    double correlationSoftening = 3.0;
+
     //- Each constant finite and in its range (the Python twin's messages)
     void check() const
     {
@@ -121,6 +125,14 @@ struct ClosureConstants
             throwInputError
             (
                 "networkOnsetWidth", networkOnsetWidth, "0 < networkOnsetWidth <= 0.1"
+            );
+        }
+        if (!(std::isfinite(correlationSoftening) && correlationSoftening >= 0))
+        {
+            throwInputError
+            (
+                "correlationSoftening", correlationSoftening,
+                "correlationSoftening >= 0"
             );
         }
     }

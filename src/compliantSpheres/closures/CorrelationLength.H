@@ -18,6 +18,14 @@
           B = B_BerziVescovi2015(min(phi, phic)): the clusters stop growing
           where the contact network spans the flow (phic), so that s/p is
           finite at rcp and its jammed value depends on mu through phic(mu)
+        softenedJammingSaturated:
+          B = B_BerziVescovi2015(min(phi, phic) max(0, 1 - a tauc u')):
+          jammingSaturated at the effective volume fraction of compliant
+          spheres, phi (1 - delta/sigma)^3 ~ phi (1 - 3 delta/sigma) with the
+          overlap delta = sigma u' tauc of neighbours one diameter apart in
+          shear during a contact (a = correlationSoftening = 3), so that
+          softer spheres (smaller kappa*) form smaller clusters, as the DEM's
+          T* and s/p show below phic (docs/model-notes.md)
 \*---------------------------------------------------------------------------*/
 
 #ifndef compliantSpheres_closures_CorrelationLength_H
@@ -38,7 +46,8 @@ struct CorrelationLengthClosure
     const char* name;
     double (*bracket)
     (
-        double phiB, double phic, double slope, const ClosureConstants&
+        double phiB, double phic, double slope, double contactShear,
+        const ClosureConstants&
     );
     const char* source;
 };
@@ -67,6 +76,7 @@ inline double berziVescovi2015
     double phiB,
     double,
     double slope,
+    double,
     const ClosureConstants& constants
 )
 {
@@ -81,10 +91,11 @@ inline double saturating
     double phiB,
     double phic,
     double slope,
+    double,
     const ClosureConstants& constants
 )
 {
-    const double bracket = berziVescovi2015(phiB, phic, slope, constants);
+    const double bracket = berziVescovi2015(phiB, phic, slope, 0, constants);
     return bracket < constants.correlationLimit ? bracket : constants.correlationLimit;
 }
 
@@ -93,10 +104,29 @@ inline double jammingSaturated
     double phiB,
     double phic,
     double slope,
+    double,
     const ClosureConstants& constants
 )
 {
-    return berziVescovi2015(phiB < phic ? phiB : phic, phic, slope, constants);
+    return berziVescovi2015(phiB < phic ? phiB : phic, phic, slope, 0, constants);
+}
+
+//- contactShear = tauc u'
+inline double softenedJammingSaturated
+(
+    double phiB,
+    double phic,
+    double slope,
+    double contactShear,
+    const ClosureConstants& constants
+)
+{
+    const double shrink =
+        positivePart(1 - constants.correlationSoftening*contactShear);
+    return berziVescovi2015
+    (
+        (phiB < phic ? phiB : phic)*shrink, phic, slope, 0, constants
+    );
 }
 
 } // End namespace correlationLength
@@ -116,6 +146,11 @@ const CorrelationLengthClosure correlationLengths[] =
     {
         "jammingSaturated", correlationLength::jammingSaturated,
         "Berzi & Vescovi 2015 held at phic above it (docs/model-notes.md; issue 17)"
+    },
+    {
+        "softenedJammingSaturated", correlationLength::softenedJammingSaturated,
+        "jammingSaturated at the effective phi(1 - 3 u' tauc) of compliant spheres"
+        " (docs/model-notes.md)"
     },
 };
 

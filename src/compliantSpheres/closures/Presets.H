@@ -42,15 +42,15 @@ namespace presetConstants
 inline ClosureConstants calibrated()
 {
     ClosureConstants constants;
-    constants.radialDense = 0.8715529698940092;
-    constants.correlationCoefficient = 1.448964850011693;
-    constants.correlationExponent = 1.721513851392541;
-    constants.correlationOnset = 0.37084623120384574;
-    constants.phicRough = 0.5663628383561626;
-    constants.phicFriction = 0.3220997765638687;
-    constants.networkRatioSmooth = 0.24306967955249928;
-    constants.networkRatioRough = 0.43101516670574186;
-    constants.contactDurationDivisor = 4.175647444882774;
+    constants.radialDense = 0.8694852213647606;
+    constants.correlationCoefficient = 2.0687686000473393;
+    constants.correlationExponent = 1.790223915380898;
+    constants.correlationOnset = 0.40131859505385736;
+    constants.phicRough = 0.5656630131069;
+    constants.phicFriction = 0.33448740433650215;
+    constants.networkRatioSmooth = 0.23480762022187596;
+    constants.networkRatioRough = 0.43748000549394056;
+    constants.contactDurationDivisor = 4.246038001470654;
     return constants;
 }
 
@@ -66,7 +66,7 @@ const Preset presets[] =
     },
     {
         "calibrated", "ChialvoSundaresan2013Dense", "JenkinsZhang2002",
-        "jammingSaturated", "exponential", "exponential", "sharp",
+        "softenedJammingSaturated", "exponential", "exponential", "sharp",
         presetConstants::calibrated(),
         "fitted to monodisperse LAMMPS DEM (docs/dem.md 'Calibration', issue 17)"
     },
