@@ -8,10 +8,13 @@
 # into both codes; docs/dem.md "Calibration"), phase 9 the network-onset preset on pairs off the
 # 0.1 grid (all of its interior pairs were calibration data by then), phase 10 the sharp onset
 # refitted on phases 1-9, phase 11 the same constants again (mu = 0.35, and e = 0.85 at
-# mu = 0.15, had never been run).  Phase 12 runs the current validation pairs, those of the
-# preset refitted on phases 1-11 with the fit's quartic term.  Phase 13 validates the shipped
+# mu = 0.15, had never been run).  Phase 12 validated the
+# preset refitted on phases 1-11 with the fit's quartic term, phase 13 the shipped
 # preset (the softened correlation length, refitted on phases 1-12 and the production reruns).
-# Usage: tools/dem_calibration_grid.sh [phase ...]   (phases: 1-13; default 1-4)
+# Phase "production" reruns the fifteen states within about 0.015 of phic (and three further) at
+# the DEM's production settings (N = 2000, 5 + 20 units of strain) into results/dem-cal-production/;
+# `calibrate` judges a state run twice by its larger run (docs/dem.md "Calibration").
+# Usage: tools/dem_calibration_grid.sh [phase ...]   (phases: 1-13, production; default 1-4)
 set -e
 cd "$(dirname "$0")/.."
 cs=".venv/bin/compliant-spheres"
@@ -20,6 +23,13 @@ pairs="0.7,0.5 0.7,0.1 0.9,0.3 0.7,0.3 0.9,0.5 0.9,0.1"
 grid() {  # e mu kappas phis [extra]
     nice -n 10 $cs dem-compare --e "$1" --mu "$2" --kappa "$3" --phi "$4" $reduced $5 \
         --out "results/dem-cal/e$1_mu$2" > /dev/null || true
+}
+productions() {  # e mu kappa phi ..., at the production settings (dem-compare's defaults)
+    while [ $# -ge 4 ]; do
+        nice -n 10 $cs dem-compare --e "$1" --mu "$2" --kappa "$3" --phi "$4" --no-progress \
+            --out "results/dem-cal-production/e$1_mu$2" > /dev/null || true
+        shift 4
+    done
 }
 validate() {  # the grid of a set of new pairs, given as triples: e mu phi-at-kappa*-1e6 ...
     triples="$*"
@@ -46,6 +56,12 @@ for phase in ${*:-1 2 3 4}; do
         11) validate 0.85 0.15 0.60 0.75 0.35 0.58 0.85 0.35 0.56; continue ;;
         12) validate 0.7 0.35 0.58 0.9 0.15 0.60 0.8 0.45 0.56; continue ;;
         13) validate 0.85 0.1 0.60 0.7 0.15 0.58 0.9 0.25 0.56; continue ;;
+        production)
+            productions 0.75 0.25 1e6 0.60 0.75 0.35 1e6 0.58 0.7 0.3 1e6 0.58 0.7 0.35 1e6 0.58 \
+                0.7 0.4 1e6 0.60 0.85 0.15 1e6 0.60 0.85 0.25 1e6 0.60 0.85 0.45 1e6 0.58 \
+                0.8 0.15 1e5 0.60 0.8 0.3 1e6 0.60 0.8 0.4 1e6 0.60 0.9 0.15 1e6 0.60 \
+                0.9 0.2 1e6 0.58 0.9 0.3 1e6 0.56 0.9 0.4 1e6 0.60
+            continue ;;
     esac
     for pair in $pairs; do
         e=${pair%,*}; mu=${pair#*,}

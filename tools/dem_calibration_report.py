@@ -3,7 +3,8 @@
     .venv/bin/python tools/dem_calibration_report.py > /tmp/tables.md
 
 Reads points.csv (the DEM averages) and fit.json (`compliant-spheres calibrate --json`) and prints
-the DEM points with the default and calibrated model/DEM ratios, and the held-out validation.
+the DEM points with the default and calibrated model/DEM ratios (a state rerun with more spheres
+twice, the smaller run marked superseded), and the held-out validation.
 """
 
 from __future__ import annotations
@@ -20,18 +21,21 @@ FOLDER = Path(__file__).resolve().parents[1] / "docs" / "dem-calibration"
 
 def main() -> None:
     """Print the tables."""
-    points = cal.read_points_csv(FOLDER / "points.csv")
+    every = cal.read_points_csv(FOLDER / "points.csv")
+    points = cal.largest_runs(every)  # the fit's points: a state rerun with more spheres once
     fit = json.loads((FOLDER / "fit.json").read_text())
     pairs = [tuple(pair) for pair in fit["hold_out"]]
-    default = cal.ratio_table(points, "default")
-    calibrated = cal.ratio_table(points, "calibrated")
+    default = cal.ratio_table(every, "default")
+    calibrated = cal.ratio_table(every, "calibrated")
     print(
         "| e | μ | κ* | φ | p* DEM | s* DEM | s/p DEM | T* DEM | Z | default p* | s* | s/p |"
         " calibrated p* | s* | s/p | set |"
     )
     print("|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|")
-    for point, d, c in zip(points, default, calibrated, strict=True):
+    kept = set(points)
+    for point, d, c in zip(every, default, calibrated, strict=True):
         role = "held out" if cal.is_held_out(point, pairs, fit["hold_out_phi"]) else "fitted"
+        role = role if point in kept else f"superseded (N = {point.particles}, rerun with more spheres)"
         print(
             f"| {point.e:g} | {point.mu:g} | {point.kappa_star:.0e} | {point.phi:.2f} "
             f"| {point.p_star:.4g} ± {point.p_star_error:.2g} "

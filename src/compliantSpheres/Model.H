@@ -65,6 +65,7 @@ class Model
         double temperatureCoefficient_;   // A
         double sqrtTemperatureCoefficient_;
         double correlationSlope_;         // k (1 - eps)^n, k = 26/15, n = 1 in MODEL.md
+        double softeningPerShearRate_;    // a tauc: softening = a tauc u' of B's closure
         double production_;               // J/15
         double compressionPerDivergence_; // a sigma, a = (1+eps) sqrt(pi)/12
         double dissipation_;              // b = (1 - eps^2)/2
@@ -187,6 +188,10 @@ public:
             closures.constants.correlationCoefficient
            *std::pow(1 - epsilon_, closures.constants.correlationExponent)
         ),
+        softeningPerShearRate_
+        (
+            closures.constants.correlationSoftening*contactDuration_
+        ),
         production_(pairCorrection_/15),
         compressionPerDivergence_
         (
@@ -256,7 +261,7 @@ public:
             return closures_.correlation->bracket
             (
                 phi > rcpLimit_ ? rcpLimit_ : phi, phic_, correlationSlope_,
-                contactDuration_*shearRate, closures_.constants
+                softeningPerShearRate_*shearRate, closures_.constants
             );
         }
 
@@ -307,7 +312,7 @@ public:
                 }
                 bracket = closures_.correlation->bracket
                 (
-                    phiB, phic_, correlationSlope_, contactDuration_*shearRate,
+                    phiB, phic_, correlationSlope_, softeningPerShearRate_*shearRate,
                     closures_.constants
                 );
             }

@@ -875,6 +875,8 @@ void testErrors()
     expectError("networkStressRatio", [&]{ Closures none; none.network = nullptr; none.check(); });
     expectError("contactDurationDivisor", [&]{
         Closures closures; closures.constants.contactDurationDivisor = 0; closures.check(); });
+    expectError("correlationSoftening", [&]{
+        Closures closures; closures.constants.correlationSoftening = -1; closures.check(); });
     expectError("networkOnset", [&]{ Closures::select("", "", "", "", "", "", "gradual"); });
     expectError("networkOnset", [&]{ Closures none; none.onset = nullptr; none.check(); });
     expectError("networkOnsetWidth", [&]{

@@ -2,7 +2,7 @@
 
 With MODEL.md's correlation length the model's shear stress falls with φ above φ* = 0.622 at fixed
 u' (tests/unit/test_shear_softening_near_rcp.py): the uniform state softens and the CFD bands. With
-the `calibrated` closures (issue 17: the correlation length saturates at φc, `jammingSaturated`) s
+the `calibrated` closures (issue 17: the correlation length saturates at φc, `softenedJammingSaturated`) s
 keeps rising with φ, and the same runs stay uniform at the reference's state in every cell.
 """
 

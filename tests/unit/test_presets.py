@@ -10,6 +10,7 @@ check every row and preset C++ = Python to 1e-10; tests/openfoam the solver's ke
 from __future__ import annotations
 
 import dataclasses
+import itertools
 import json
 import math
 import re
@@ -122,6 +123,31 @@ def test_correlation_rows_known_values() -> None:
         np.array([0.39, 0.5]), 0.587, slope, ClosureConstants(correlation_onset=0.4)
     )
     np.testing.assert_allclose(onset, [1.0, 1 + slope * 0.1 / 0.14], rtol=1e-15)
+    softened = CORRELATION_LENGTHS["softenedJammingSaturated"].bracket
+    rigid = softened(phi, 0.587, slope, ClosureConstants(), 0.0)
+    np.testing.assert_array_equal(rigid, held)  # τc u' = 0: jammingSaturated
+    # a τc u' = 0.03: B at 0.97 min(φ, φc), e.g. 0.55 → 0.5335 and φc → 0.56939
+    soft = softened(phi, 0.587, slope, ClosureConstants(), 0.03)
+    shrunk = np.array([0.45, 0.55, 0.587, 0.587]) * 0.97
+    np.testing.assert_allclose(soft, 1 + slope * (shrunk - 0.49).clip(0) / (0.64 - shrunk), rtol=1e-14)
+    assert soft[1] == pytest.approx(1 + slope * 0.0435 / 0.1065, rel=1e-14)
+    # very soft (a τc u' > 1): the product is negative, below φ0, and B = 1
+    np.testing.assert_array_equal(softened(phi, 0.587, slope, ClosureConstants(), 1.5), 1.0)
+
+
+def test_softened_clusters_give_softer_spheres_a_larger_s_over_p_below_phic() -> None:
+    """calibrated: s/p at φ = 0.60 < φc falls with κ*, as the DEM's (0.388 → 0.336 from 1e3 to 1e6)."""
+    closures = Closures.of_preset("calibrated")
+    ratios = [
+        dimensionless_model(kappa, 0.9, 0.15, closures=closures).evaluate(0.60, 1.0).ratio.item()
+        for kappa in (1e3, 1e4, 1e5, 1e6)
+    ]
+    assert dimensionless_model(1e6, 0.9, 0.15, closures=closures).phic > 0.60
+    assert all(a > b for a, b in itertools.pairwise(ratios))
+    assert ratios[0] / ratios[-1] > 1.05  # the DEM's fall is 1.155x (docs/dem-calibration/points.csv)
+    # the default keeps MODEL.md check 3: s/p independent of κ*
+    default = [dimensionless_model(k, 0.9, 0.15).evaluate(0.60, 1.0).ratio.item() for k in (1e3, 1e6)]
+    assert default[0] == pytest.approx(default[1], rel=1e-12)
 
 
 def test_jamming_saturated_keeps_s_over_p_finite_at_rcp() -> None:

@@ -29,7 +29,9 @@ def register(commands: argparse._SubParsersAction) -> None:
     parser.add_argument(
         "--radial", default="", help="replace the preset's radial distribution (a structure to try)"
     )
-    parser.add_argument("--correlation", default="", help="replace the preset's correlation length (likewise)")
+    parser.add_argument(
+        "--correlation", default="", help="replace the preset's correlation length (likewise)"
+    )
     parser.add_argument("--network", default="", help="replace the preset's network stress ratio (likewise)")
     parser.add_argument("--onset", default="", help="replace the preset's network onset (likewise)")
     parser.add_argument(

@@ -30,7 +30,7 @@ def limited_volume_fraction(phi: np.ndarray, rcp_gap: float) -> np.ndarray:
 
 
 def _berzi_vescovi(
-    phi_b: np.ndarray, phic: float, slope: float, constants: ClosureConstants, contact_shear=0.0
+    phi_b: np.ndarray, phic: float, slope: float, constants: ClosureConstants, softening=0.0
 ) -> np.ndarray:
     """B = 1 + k(1−ε)^n(φ−φ0)/(0.64−φ) above φ0 (0.49 in MODEL.md), else 1; slope = k(1−ε)^n."""
     onset = constants.correlation_onset
@@ -38,31 +38,31 @@ def _berzi_vescovi(
 
 
 def _saturating(
-    phi_b: np.ndarray, phic: float, slope: float, constants: ClosureConstants, contact_shear=0.0
+    phi_b: np.ndarray, phic: float, slope: float, constants: ClosureConstants, softening=0.0
 ) -> np.ndarray:
     """B = min(B_BV, B∞): clusters stop growing at L∞ = B∞ σ, so s/p stays finite at rcp."""
     return np.minimum(_berzi_vescovi(phi_b, phic, slope, constants), constants.correlation_limit)
 
 
 def _jamming_saturated(
-    phi_b: np.ndarray, phic: float, slope: float, constants: ClosureConstants, contact_shear=0.0
+    phi_b: np.ndarray, phic: float, slope: float, constants: ClosureConstants, softening=0.0
 ) -> np.ndarray:
     """B = B_BV(min(φ, φc)): clusters stop growing where the contact network spans the flow."""
     return _berzi_vescovi(np.minimum(phi_b, phic), phic, slope, constants)
 
 
 def _softened_jamming_saturated(
-    phi_b: np.ndarray, phic: float, slope: float, constants: ClosureConstants, contact_shear=0.0
+    phi_b: np.ndarray, phic: float, slope: float, constants: ClosureConstants, softening=0.0
 ) -> np.ndarray:
-    """B = B_BV(min(φ, φc)(1 − a τc u')⁺): jammingSaturated at the compliant spheres' effective φ."""
-    # φ(1 − δ/σ)³ ≈ φ(1 − 3δ/σ) with the overlap δ = σu'τc of neighbours one diameter apart in
-    # shear during a contact (a = 3; docs/model-notes.md); ⁺ keeps it ≥ 0 for very soft spheres.
-    shrink = np.maximum(0.0, 1.0 - constants.correlation_softening * np.asarray(contact_shear))
-    return _berzi_vescovi(np.minimum(phi_b, phic) * shrink, phic, slope, constants)
+    """B = B_BV(min(φ, φc)(1 − a τc u')): jammingSaturated at the compliant spheres' effective φ."""
+    # softening = a τc u': φ(1 − δ/σ)³ ≈ φ(1 − 3δ/σ) with the overlap δ = σu'τc of neighbours one
+    # diameter apart in shear during a contact (a = 3; docs/model-notes.md). Where a τc u' > 1 the
+    # product is negative, below φ0, and B = 1 as at φ = 0: no clamp is needed.
+    return _berzi_vescovi(np.minimum(phi_b, phic) * (1.0 - softening), phic, slope, constants)
 
 
 class CorrelationClosure(NamedTuple):
-    """One correlation bracket B(φ_B, φc, k(1−ε), constants, τc u') and where it comes from."""
+    """One correlation bracket B(φ_B, φc, k(1−ε), constants, a τc u') and where it comes from."""
 
     bracket: Callable[..., np.ndarray]
     source: str
@@ -105,15 +105,15 @@ def correlation_bracket(
     model: str = DEFAULT_CORRELATION,
     constants: ClosureConstants = LITERATURE,
     phic: float = 0.587,
-    contact_shear: np.ndarray | float = 0.0,
+    softening: np.ndarray | float = 0.0,
 ) -> np.ndarray:
-    """B of the named closure at min(φ, 0.64 − δ) (1 with the effect off); φc, τc u' for those using them."""
+    """B of the named closure at min(φ, 0.64 − δ) (1 with the effect off); φc, a τc u' if it uses them."""
     phi = np.asarray(phi, dtype=float)
     if not correlation:
         return np.ones_like(phi)
     phi_b = limited_volume_fraction(phi, rcp_gap)
     closure = CORRELATION_LENGTHS[check_correlation_model(model)]
-    return closure.bracket(phi_b, phic, correlation_slope(epsilon, constants), constants, contact_shear)
+    return closure.bracket(phi_b, phic, correlation_slope(epsilon, constants), constants, softening)
 
 
 def correlation_factor(temperature_coeff: float, bracket: np.ndarray) -> np.ndarray:

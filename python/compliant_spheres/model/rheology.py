@@ -123,6 +123,8 @@ class CompliantSpheres:
         self.network_ratio = network_stress_ratio(m.mu, fx.friction, self.closures.network, k)
         # below this φ the contact network carries nothing (φc with MODEL.md's sharp onset)
         self.network_onset_phi = network_onset_phi(self.phic, self.closures.onset, k.network_onset_width)
+        # a τc: the softened correlation length's a τc u' (docs/model-notes.md)
+        self.softening_per_shear_rate = k.correlation_softening * self.contact_duration
         self.temperature_coefficient = temperature_coefficient(self.pair_correction, self.epsilon)
         self.balance = BalanceCoefficients(
             production=self.pair_correction / 15.0,
@@ -150,7 +152,7 @@ class CompliantSpheres:
             closures.correlation,
             closures.constants,
             self.phic,
-            self.contact_duration * shear_rate,
+            self.softening_per_shear_rate * shear_rate,
         )
         factor = correlation_factor(self.temperature_coefficient, bracket)
         solution = solve_fluctuation_velocity(

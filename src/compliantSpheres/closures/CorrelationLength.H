@@ -19,7 +19,7 @@
           where the contact network spans the flow (phic), so that s/p is
           finite at rcp and its jammed value depends on mu through phic(mu)
         softenedJammingSaturated:
-          B = B_BerziVescovi2015(min(phi, phic) max(0, 1 - a tauc u')):
+          B = B_BerziVescovi2015(min(phi, phic) (1 - a tauc u')):
           jammingSaturated at the effective volume fraction of compliant
           spheres, phi (1 - delta/sigma)^3 ~ phi (1 - 3 delta/sigma) with the
           overlap delta = sigma u' tauc of neighbours one diameter apart in
@@ -40,13 +40,14 @@
 namespace compliantSpheres
 {
 
-//- One correlation length: name, B(phi_B, phic, slope, constants), its source
+//- One correlation length: name, B(phi_B, phic, slope, softening, constants),
+//  its source; softening = a tauc u' (a = correlationSoftening)
 struct CorrelationLengthClosure
 {
     const char* name;
     double (*bracket)
     (
-        double phiB, double phic, double slope, double contactShear,
+        double phiB, double phic, double slope, double softening,
         const ClosureConstants&
     );
     const char* source;
@@ -111,21 +112,21 @@ inline double jammingSaturated
     return berziVescovi2015(phiB < phic ? phiB : phic, phic, slope, 0, constants);
 }
 
-//- contactShear = tauc u'
+//- softening = a tauc u' (Model premultiplies a tauc).  No clamp at 0 is
+//  needed: where a tauc u' > 1 the product is negative, below phi_0, and B is
+//  1 as it is at phi = 0
 inline double softenedJammingSaturated
 (
     double phiB,
     double phic,
     double slope,
-    double contactShear,
+    double softening,
     const ClosureConstants& constants
 )
 {
-    const double shrink =
-        positivePart(1 - constants.correlationSoftening*contactShear);
     return berziVescovi2015
     (
-        (phiB < phic ? phiB : phic)*shrink, phic, slope, 0, constants
+        (phiB < phic ? phiB : phic)*(1 - softening), phic, slope, 0, constants
     );
 }
 
