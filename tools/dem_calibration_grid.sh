@@ -11,8 +11,8 @@
 # mu = 0.15, had never been run).  Phase 12 validated the
 # preset refitted on phases 1-11 with the fit's quartic term, phase 13 the shipped
 # preset (the softened correlation length, refitted on phases 1-12 and the production reruns).
-# Phase "production" reruns the fifteen states within about 0.015 of phic (and three further) at
-# the DEM's production settings (N = 2000, 5 + 20 units of strain) into results/dem-cal-production/;
+# Phase "production" reruns fifteen states (fourteen at kappa* = 1e6 within about 0.015 of phic
+# or below it, one at 1e5) at the DEM's production settings (N = 2000, 5 + 20 units of strain) into results/dem-cal-production/;
 # `calibrate` judges a state run twice by its larger run (docs/dem.md "Calibration").
 # Usage: tools/dem_calibration_grid.sh [phase ...]   (phases: 1-13, production; default 1-4)
 set -e

@@ -76,6 +76,17 @@ def test_held_out_points_are_never_fitted() -> None:
         cal.parse_pairs("0.7-0.3")
 
 
+def test_a_state_run_twice_counts_once_by_its_larger_run() -> None:
+    """largest_runs keeps one point per (e, μ, κ*, φ), the one with the most spheres; others stay."""
+    points = synthetic_points(PRESETS["calibrated"].constants)
+    small = points[0]
+    large = dataclasses.replace(small, particles=4 * small.particles, p_star=2 * small.p_star)
+    kept = cal.largest_runs([large, *points])
+    assert len(kept) == len(points) and large in kept and small not in kept
+    assert kept == sorted(kept, key=lambda p: (p.e, p.mu, p.kappa_star, p.phi))
+    assert cal.largest_runs(points) == sorted(points, key=lambda p: (p.e, p.mu, p.kappa_star, p.phi))
+
+
 def test_the_fit_weighs_residuals_beyond_the_targets_edge_quartically() -> None:
     """Σ r²(1 + (r/ln 1.5)²): r itself for small r, √2 r at the edge ln 1.5, √5 r at twice it."""
     edge = math.log(1.5)

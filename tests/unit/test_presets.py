@@ -136,7 +136,7 @@ def test_correlation_rows_known_values() -> None:
 
 
 def test_softened_clusters_give_softer_spheres_a_larger_s_over_p_below_phic() -> None:
-    """calibrated: s/p at φ = 0.60 < φc falls with κ*, as the DEM's (0.388 → 0.336 from 1e3 to 1e6)."""
+    """calibrated: s/p at φ = 0.60 < φc falls with κ*, as the DEM's (0.388 → 0.343 from 1e3 to 1e6)."""
     closures = Closures.of_preset("calibrated")
     ratios = [
         dimensionless_model(kappa, 0.9, 0.15, closures=closures).evaluate(0.60, 1.0).ratio.item()
@@ -144,7 +144,7 @@ def test_softened_clusters_give_softer_spheres_a_larger_s_over_p_below_phic() ->
     ]
     assert dimensionless_model(1e6, 0.9, 0.15, closures=closures).phic > 0.60
     assert all(a > b for a, b in itertools.pairwise(ratios))
-    assert ratios[0] / ratios[-1] > 1.05  # the DEM's fall is 1.155x (docs/dem-calibration/points.csv)
+    assert ratios[0] / ratios[-1] > 1.05  # the DEM's fall is 1.13x (docs/dem-calibration/points.csv)
     # the default keeps MODEL.md check 3: s/p independent of κ*
     default = [dimensionless_model(k, 0.9, 0.15).evaluate(0.60, 1.0).ratio.item() for k in (1e3, 1e6)]
     assert default[0] == pytest.approx(default[1], rel=1e-12)
