@@ -1,5 +1,5 @@
 #!/bin/sh
-# The DEM points of issue 17's calibration (docs/dem.md "Calibration"): twenty-four (e, mu) pairs,
+# The DEM points of issue 17's calibration (docs/dem.md "Calibration"): thirty (e, mu) pairs,
 # reduced settings (N = 1000, 3 + 12 units of strain, 6 blocks of 2), one point at a time,
 # serial lmp under nice.  Each pair's points go to results/dem-cal/e<e>_mu<mu>/ (resumable).
 # Phase 5 runs (e, mu) = (0.8, 0.2), (0.8, 0.4): the first validation pairs, chosen before any of
@@ -12,8 +12,8 @@
 # preset refitted on phases 1-11 with the fit's quartic term, phase 13 the shipped
 # preset (the softened correlation length, refitted on phases 1-12 and the production reruns).
 # Phase "production" reruns fifteen states (fourteen at kappa* = 1e6 within about 0.015 of phic
-# or below it, one at 1e5) at the DEM's production settings (N = 2000, 5 + 20 units of strain) into results/dem-cal-production/;
-# `calibrate` judges a state run twice by its larger run (docs/dem.md "Calibration").
+# or below it, one at 1e5) at the DEM's production settings (N = 2000, 5 + 20 units of strain)
+# into results/dem-cal-production/; `calibrate` judges a state run twice by its larger run.
 # Usage: tools/dem_calibration_grid.sh [phase ...]   (phases: 1-13, production; default 1-4)
 set -e
 cd "$(dirname "$0")/.."

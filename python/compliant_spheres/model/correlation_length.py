@@ -30,7 +30,11 @@ def limited_volume_fraction(phi: np.ndarray, rcp_gap: float) -> np.ndarray:
 
 
 def _berzi_vescovi(
-    phi_b: np.ndarray, phic: float, slope: float, constants: ClosureConstants, softening=0.0
+    phi_b: np.ndarray,
+    phic: float,
+    slope: float,
+    constants: ClosureConstants,
+    softening: np.ndarray | float = 0.0,
 ) -> np.ndarray:
     """B = 1 + k(1−ε)^n(φ−φ0)/(0.64−φ) above φ0 (0.49 in MODEL.md), else 1; slope = k(1−ε)^n."""
     onset = constants.correlation_onset
@@ -38,25 +42,38 @@ def _berzi_vescovi(
 
 
 def _saturating(
-    phi_b: np.ndarray, phic: float, slope: float, constants: ClosureConstants, softening=0.0
+    phi_b: np.ndarray,
+    phic: float,
+    slope: float,
+    constants: ClosureConstants,
+    softening: np.ndarray | float = 0.0,
 ) -> np.ndarray:
     """B = min(B_BV, B∞): clusters stop growing at L∞ = B∞ σ, so s/p stays finite at rcp."""
     return np.minimum(_berzi_vescovi(phi_b, phic, slope, constants), constants.correlation_limit)
 
 
 def _jamming_saturated(
-    phi_b: np.ndarray, phic: float, slope: float, constants: ClosureConstants, softening=0.0
+    phi_b: np.ndarray,
+    phic: float,
+    slope: float,
+    constants: ClosureConstants,
+    softening: np.ndarray | float = 0.0,
 ) -> np.ndarray:
     """B = B_BV(min(φ, φc)): clusters stop growing where the contact network spans the flow."""
     return _berzi_vescovi(np.minimum(phi_b, phic), phic, slope, constants)
 
 
 def _softened_jamming_saturated(
-    phi_b: np.ndarray, phic: float, slope: float, constants: ClosureConstants, softening=0.0
+    phi_b: np.ndarray,
+    phic: float,
+    slope: float,
+    constants: ClosureConstants,
+    softening: np.ndarray | float = 0.0,
 ) -> np.ndarray:
     """B = B_BV(min(φ, φc)(1 − a τc u')): jammingSaturated at the compliant spheres' effective φ."""
-    # softening = a τc u': φ(1 − δ/σ)³ ≈ φ(1 − 3δ/σ) with the overlap δ = σu'τc of neighbours one
-    # diameter apart in shear during a contact (a = 3; docs/model-notes.md). Where a τc u' > 1 the
+    # softening = a τc u' (τc: MODEL.md eq. 38; B_BV: MODEL.md, paper eqs. 35-36): φ(1 − δ/σ)³ ≈
+    # φ(1 − 3δ/σ) with the overlap δ = σu'τc of neighbours one diameter apart in shear during a
+    # contact (a = 3; docs/model-notes.md). Where a τc u' > 1 the
     # product is negative, below φ0, and B = 1 as at φ = 0: no clamp is needed.
     return _berzi_vescovi(np.minimum(phi_b, phic) * (1.0 - softening), phic, slope, constants)
 

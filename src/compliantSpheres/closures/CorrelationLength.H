@@ -19,7 +19,8 @@
           where the contact network spans the flow (phic), so that s/p is
           finite at rcp and its jammed value depends on mu through phic(mu)
         softenedJammingSaturated:
-          B = B_BerziVescovi2015(min(phi, phic) (1 - a tauc u')):
+          B = B_BerziVescovi2015(min(phi, phic) (1 - a tauc u')), tauc of
+          MODEL.md eq. 38:
           jammingSaturated at the effective volume fraction of compliant
           spheres, phi (1 - delta/sigma)^3 ~ phi (1 - 3 delta/sigma) with the
           overlap delta = sigma u' tauc of neighbours one diameter apart in
