@@ -66,6 +66,7 @@ class Model
         double sqrtTemperatureCoefficient_;
         double correlationSlope_;         // k (1 - eps)^n, k = 26/15, n = 1 in MODEL.md
         double softeningPerShearRate_;    // a tauc: softening = a tauc u' of B's closure
+        ClosureConstants radialConstants_; // with this material's c (1 - eps)^beta
         double production_;               // J/15
         double compressionPerDivergence_; // a sigma, a = (1+eps) sqrt(pi)/12
         double dissipation_;              // b = (1 - eps^2)/2
@@ -192,6 +193,13 @@ public:
         (
             closures.constants.correlationSoftening*contactDuration_
         ),
+        radialConstants_
+        (
+            radialDistribution::inelasticDenseConstants
+            (
+                epsilon_, closures.constants
+            )
+        ),
         production_(pairCorrection_/15),
         compressionPerDivergence_
         (
@@ -229,7 +237,7 @@ public:
         {
             return closures_.radial->g0
             (
-                phi < rigidLimit_ ? phi : rigidLimit_, phic_, closures_.constants
+                phi < rigidLimit_ ? phi : rigidLimit_, phic_, radialConstants_
             );
         }
 
@@ -389,7 +397,7 @@ public:
                 double g0, g0Prime;
                 closures_.radial->contact
                 (
-                    phiG, phic_, closures_.constants, g0, g0Prime
+                    phiG, phic_, radialConstants_, g0, g0Prime
                 );
                 stresses = collisionalStresses
                 (

@@ -877,6 +877,8 @@ void testErrors()
         Closures closures; closures.constants.contactDurationDivisor = 0; closures.check(); });
     expectError("correlationSoftening", [&]{
         Closures closures; closures.constants.correlationSoftening = -1; closures.check(); });
+    expectError("radialInelasticityExponent", [&]{
+        Closures closures; closures.constants.radialInelasticityExponent = -0.5; closures.check(); });
     expectError("networkOnset", [&]{ Closures::select("", "", "", "", "", "", "gradual"); });
     expectError("networkOnset", [&]{ Closures none; none.onset = nullptr; none.check(); });
     expectError("networkOnsetWidth", [&]{

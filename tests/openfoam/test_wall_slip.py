@@ -47,7 +47,7 @@ def slip_constant(scene, shear_rate: float) -> float:
     model = scene.reference()
     phi = scene.flow.phi
     out = model.evaluate(phi, shear_rate, 0.0)
-    g0 = float(radial_distribution(phi, model.phic, model.closures.radial, model.closures.constants))
+    g0 = float(radial_distribution(phi, model.phic, model.closures.radial, model.radial_constants))
     return float(
         math.pi * phi * g0 * SPECULARITY * math.sqrt(3 * float(out.T)) / (6 * float(out.nu) * ALPHA_MAX)
     )

@@ -48,8 +48,10 @@ def synthetic_points(constants: ClosureConstants) -> list[cal.DemPoint]:
 
 def test_fit_recovers_known_constants() -> None:
     """From FREE_CONSTANTS' starting values, the preset's free constants come back to 1e-6 relative."""
-    truth = ClosureConstants(
+    truth = dataclasses.replace(  # the preset's fixed constants, other free ones
+        PRESETS["calibrated"].constants,
         radial_dense=0.8,
+        correlation_exponent=1.0,
         correlation_coefficient=1.1,
         correlation_onset=0.38,
         phic_rough=0.56,

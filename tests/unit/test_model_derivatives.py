@@ -33,8 +33,8 @@ def pressure_at_fixed_temperature(model, phi: np.ndarray, x: np.ndarray, shear: 
     jammed = (phi >= model.phic) & model.effects.compliance
     safe = np.where(jammed, 0.0, phi)
     closures = model.closures
-    g0 = radial_distribution(safe, model.phic, closures.radial, closures.constants)
-    g0p = radial_distribution_prime(safe, model.phic, closures.radial, closures.constants)
+    g0 = radial_distribution(safe, model.phic, closures.radial, model.radial_constants)
+    g0p = radial_distribution_prime(safe, model.phic, closures.radial, model.radial_constants)
     p = collisional_stresses(model.stress, phi, shear_rate, x, g0, g0p).p
     if model.effects.compliance:
         p = np.where(jammed, jammed_stresses(model.stress, phi, shear_rate, x).p, p)

@@ -38,6 +38,7 @@ from compliant_spheres.model import (
     Closures,
     dimensionless_model,
 )
+from compliant_spheres.model.closure_constants import CONSTANT_NAMES
 from compliant_spheres.model.critical_volume_fraction import critical_volume_fraction
 from compliant_spheres.model.network_onset import network_compaction
 from compliant_spheres.model.network_stress_ratio import network_stress_ratio
@@ -82,9 +83,13 @@ def test_new_tables_and_presets_are_the_same_in_both_languages(project_root: Pat
     tables = [*CORRELATION_LENGTHS.values(), *PHIC_CLOSURES.values(), *NETWORK_STRESS_RATIOS.values()]
     tables += list(NETWORK_ONSETS.values())
     assert all(closure.source for closure in tables)
+    # C++ sets the fitted constants and the fixed ones that differ from the literature's, no more
+    fixed = [name for name in CONSTANT_NAMES if name not in PRESETS["calibrated"].free]
+    changed = [name for name in fixed if getattr(CALIBRATED, name) != getattr(ClosureConstants(), name)]
+    assert changed == ["radial_inelasticity_exponent"]
     assert len(re.findall(r"constants\.\w+ = ", body[: body.index("return")])) == len(
         PRESETS["calibrated"].free
-    )
+    ) + len(changed)
 
 
 def test_default_preset_is_model_md() -> None:
@@ -262,6 +267,28 @@ def test_chialvo_sundaresan_constant() -> None:
     """c of the dense term is a constant: c = 1.2 at φ = 0.5, φc = 0.6 gives 6 + 1.2·0.25/0.1^{3/2}."""
     value = radial_distribution(0.5, 0.6, "ChialvoSundaresan2013", ClosureConstants(radial_dense=1.2))
     assert value == pytest.approx(6.0 + 0.3 / 0.1**1.5, rel=1e-14)
+
+
+def test_inelastic_contact_value_scales_the_dense_coefficient_by_one_minus_eps_to_beta() -> None:
+    """c (1 − ε)^β: G = ω√πσ/(24 T^½) from the solved state is the row's g0 with that c; β = 0 is c."""
+    closures = Closures.of_preset("calibrated")
+    beta = CALIBRATED.radial_inelasticity_exponent
+    assert beta > 0
+    for e in (0.7, 0.9):
+        model = dimensionless_model(1e6, e, 0.3, closures=closures)
+        scale = (1.0 - model.epsilon) ** beta
+        expected = CALIBRATED.radial_dense * scale
+        assert model.radial_constants.radial_dense == pytest.approx(expected, rel=1e-15)
+        out = model.evaluate(0.55, 1.0)
+        omega = out.collision_frequency / (1.0 - out.collision_frequency * model.contact_duration)
+        g0 = omega * math.sqrt(math.pi) / (24.0 * 0.55 * math.sqrt(out.T))
+        row = radial_distribution(0.55, model.phic, "ChialvoSundaresan2013Dense", CALIBRATED)
+        assert g0 == pytest.approx(row * scale, rel=1e-9)
+    # the literature's β = 0 leaves every row's constants as they are, bit for bit
+    default = dimensionless_model(1e6, 0.7, 0.3)
+    assert default.radial_constants == default.closures.constants
+    with pytest.raises(ValueError, match=r"radial_inelasticity_exponent = -0.5 is out of range"):
+        ClosureConstants(radial_inelasticity_exponent=-0.5)
 
 
 @pytest.mark.parametrize("name", RADIAL_MODELS)

@@ -60,6 +60,7 @@ FREE_CONSTANTS: dict[str, tuple[float, float, float]] = {
     "contact_duration_divisor": (0.5, 20.0, 5.0),
     "network_onset_width": (1e-4, 0.05, 0.01),
     "correlation_softening": (0.0, 20.0, 3.0),
+    "radial_inelasticity_exponent": (0.0, 3.0, 0.5),
 }
 RATIO_WEIGHT = 4.0
 # The targets of issue 17 (held-out points, 0.50 <= phi <= 0.62, kappa* >= 1e3)

@@ -31,6 +31,7 @@ class ClosureConstants:
     contact_duration_divisor: float = 5.0  # d of τc = (σ/d)(ρp/E)^½ (MODEL.md, eq. 38: 5)
     network_onset_width: float = 0.01  # w of the `smoothstep` network onset over φc ± w (a round value)
     correlation_softening: float = 3.0  # a of softenedJammingSaturated's φ(1 − a τc u') (δ = σu'τc: 3)
+    radial_inelasticity_exponent: float = 0.0  # β of the dense coefficient c (1 − ε)^β (literature: 0)
 
     def __post_init__(self) -> None:
         """Each constant must be finite and in its admissible range."""
@@ -47,6 +48,7 @@ class ClosureConstants:
             "contact_duration_divisor": (0.0, math.inf, "contact_duration_divisor > 0"),
             "network_onset_width": (0.0, 0.1, "0 < network_onset_width <= 0.1"),
             "correlation_softening": (0.0, math.inf, "correlation_softening >= 0"),
+            "radial_inelasticity_exponent": (0.0, math.inf, "radial_inelasticity_exponent >= 0"),
         }
         for field in fields(self):
             low, high, text = ranges[field.name]

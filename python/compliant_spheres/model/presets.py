@@ -29,15 +29,16 @@ class Preset(NamedTuple):
 
 
 CALIBRATED_CONSTANTS = ClosureConstants(  # `compliant-spheres calibrate` (docs/dem-calibration/fit.json)
-    radial_dense=0.8694852213647606,
-    correlation_coefficient=2.0687686000473393,
-    correlation_exponent=1.790223915380898,
-    correlation_onset=0.40131859505385736,
-    phic_rough=0.5656630131069,
-    phic_friction=0.33448740433650215,
-    network_ratio_smooth=0.23480762022187596,
-    network_ratio_rough=0.43748000549394056,
-    contact_duration_divisor=4.246038001470654,
+    radial_dense=1.4152127911848063,
+    correlation_coefficient=1.8224475357069085,
+    correlation_exponent=1.6082655543744941,
+    correlation_onset=0.4081430169356443,
+    phic_rough=0.5690631487273823,
+    phic_friction=0.3083628432381918,
+    network_ratio_smooth=0.23348207756710526,
+    network_ratio_rough=0.4297095603211591,
+    contact_duration_divisor=4.2301365070317996,
+    radial_inelasticity_exponent=0.5,  # fixed, not fitted (fitted free: 0.48; docs/dem.md "Calibration")
 )
 
 CALIBRATED_FREE = (

@@ -29,6 +29,7 @@ from .pair_correction import pair_correction
 from .presets import DEFAULT_PRESET, PRESETS, check_preset
 from .radial_distribution import (
     check_radial_model,
+    inelastic_dense_constants,
     radial_distribution,
     radial_distribution_prime,
 )
@@ -125,6 +126,8 @@ class CompliantSpheres:
         self.network_onset_phi = network_onset_phi(self.phic, self.closures.onset, k.network_onset_width)
         # a τc: the softened correlation length's a τc u' (docs/model-notes.md)
         self.softening_per_shear_rate = k.correlation_softening * self.contact_duration
+        # the radial rows' constants with this material's dense coefficient c (1 − ε)^β
+        self.radial_constants = inelastic_dense_constants(self.epsilon, k)
         self.temperature_coefficient = temperature_coefficient(self.pair_correction, self.epsilon)
         self.balance = BalanceCoefficients(
             production=self.pair_correction / 15.0,
@@ -185,8 +188,8 @@ class CompliantSpheres:
                     )
         collisional = ~jammed & ~inadmissible
         phi_safe = np.where(collisional, phi_g, 0.0)
-        g0 = radial_distribution(phi_safe, self.phic, closures.radial, closures.constants)
-        g0_prime = radial_distribution_prime(phi_safe, self.phic, closures.radial, closures.constants)
+        g0 = radial_distribution(phi_safe, self.phic, closures.radial, self.radial_constants)
+        g0_prime = radial_distribution_prime(phi_safe, self.phic, closures.radial, self.radial_constants)
         out = collisional_stresses(self.stress, phi, shear_rate, x, g0, g0_prime)
         if np.any(jammed):
             jam = jammed_stresses(self.stress, phi, shear_rate, x)

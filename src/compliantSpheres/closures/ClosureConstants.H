@@ -53,6 +53,10 @@ struct ClosureConstants
     //  order of phi (1 - delta/sigma)^3 with the overlap delta = sigma u' tauc)
     double correlationSoftening = 3.0;
 
+    //- beta of the radial rows' dense coefficient c (1 - eps)^beta
+    //  (radialDistribution::inelasticDenseConstants; the literature's: 0)
+    double radialInelasticityExponent = 0.0;
+
     //- Each constant finite and in its range (the Python twin's messages)
     void check() const
     {
@@ -133,6 +137,20 @@ struct ClosureConstants
             (
                 "correlationSoftening", correlationSoftening,
                 "correlationSoftening >= 0"
+            );
+        }
+        if
+        (
+            !(
+                std::isfinite(radialInelasticityExponent)
+             && radialInelasticityExponent >= 0
+            )
+        )
+        {
+            throwInputError
+            (
+                "radialInelasticityExponent", radialInelasticityExponent,
+                "radialInelasticityExponent >= 0"
             );
         }
     }

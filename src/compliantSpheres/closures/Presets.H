@@ -42,15 +42,16 @@ namespace presetConstants
 inline ClosureConstants calibrated()
 {
     ClosureConstants constants;
-    constants.radialDense = 0.8694852213647606;
-    constants.correlationCoefficient = 2.0687686000473393;
-    constants.correlationExponent = 1.790223915380898;
-    constants.correlationOnset = 0.40131859505385736;
-    constants.phicRough = 0.5656630131069;
-    constants.phicFriction = 0.33448740433650215;
-    constants.networkRatioSmooth = 0.23480762022187596;
-    constants.networkRatioRough = 0.43748000549394056;
-    constants.contactDurationDivisor = 4.246038001470654;
+    constants.radialDense = 1.4152127911848063;
+    constants.correlationCoefficient = 1.8224475357069085;
+    constants.correlationExponent = 1.6082655543744941;
+    constants.correlationOnset = 0.4081430169356443;
+    constants.phicRough = 0.5690631487273823;
+    constants.phicFriction = 0.3083628432381918;
+    constants.networkRatioSmooth = 0.23348207756710526;
+    constants.networkRatioRough = 0.4297095603211591;
+    constants.contactDurationDivisor = 4.2301365070317996;
+    constants.radialInelasticityExponent = 0.5;   // fixed: fitted free, 0.48
     return constants;
 }
 

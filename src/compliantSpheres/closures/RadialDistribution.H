@@ -241,6 +241,24 @@ inline void chialvoSundaresan2013DenseContact
     g0Prime = 1.5*g0*inverse;                                     // (3/2) g0/a
 }
 
+
+//- The constants with the dense coefficient c replaced by c (1 - eps)^beta,
+//  beta = radialInelasticityExponent: one material's own, computed once by
+//  Model.  More dissipative spheres collide more often per unit strain at a
+//  given T than the molecular chaos of kinetic theory gives (docs/model-notes.md
+//  "Inelastic contact value").  pow(x, 0) is 1 exactly, so with the
+//  literature's beta = 0 every row is unchanged to the last bit
+inline ClosureConstants inelasticDenseConstants
+(
+    double epsilon,
+    const ClosureConstants& constants
+)
+{
+    ClosureConstants scaled = constants;
+    scaled.radialDense *= std::pow(1 - epsilon, constants.radialInelasticityExponent);
+    return scaled;
+}
+
 } // End namespace radialDistribution
 
 

@@ -40,7 +40,7 @@ def slip_constant(model: CompliantSpheres, phi: float, shear_rate: float, specul
     radial closure and constants, as the gs0 the library registers)."""
     state = model.evaluate(phi, shear_rate, 0.0)
     closures = model.closures
-    g0 = float(radial_distribution(np.array([phi]), model.phic, closures.radial, closures.constants)[0])
+    g0 = float(radial_distribution(np.array([phi]), model.phic, closures.radial, model.radial_constants)[0])
     return (
         math.pi
         * phi
