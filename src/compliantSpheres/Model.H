@@ -66,7 +66,6 @@ class Model
         double sqrtTemperatureCoefficient_;
         double correlationSlope_;         // k (1 - eps)^n, k = 26/15, n = 1 in MODEL.md
         double softeningPerShearRate_;    // a tauc: softening = a tauc u' of B's closure
-        ClosureConstants radialConstants_; // with this material's c (1 - eps)^beta
         double production_;               // J/15
         double compressionPerDivergence_; // a sigma, a = (1+eps) sqrt(pi)/12
         double dissipation_;              // b = (1 - eps^2)/2
@@ -75,6 +74,7 @@ class Model
         StressCoefficients stress_;
         double onsetWidth_;               // w of the network onset
         double halfInverseWidth_;         // 1/(2w)
+        ClosureConstants radialConstants_; // with this material's c (1 - eps)^beta
 
     // Initialisation helpers (the validated inputs in, one constant out)
 
@@ -193,13 +193,6 @@ public:
         (
             closures.constants.correlationSoftening*contactDuration_
         ),
-        radialConstants_
-        (
-            radialDistribution::inelasticDenseConstants
-            (
-                epsilon_, closures.constants
-            )
-        ),
         production_(pairCorrection_/15),
         compressionPerDivergence_
         (
@@ -215,7 +208,14 @@ public:
             networkRatioOf(material, effects, closures)
         ),
         onsetWidth_(closures.constants.networkOnsetWidth),
-        halfInverseWidth_(0.5/closures.constants.networkOnsetWidth)
+        halfInverseWidth_(0.5/closures.constants.networkOnsetWidth),
+        radialConstants_
+        (
+            radialDistribution::inelasticDenseConstants
+            (
+                epsilon_, closures.constants
+            )
+        )
     {}
 
 
