@@ -270,7 +270,7 @@ def test_chialvo_sundaresan_constant() -> None:
 
 
 def test_inelastic_contact_value_scales_the_dense_coefficient_by_one_minus_eps_to_beta() -> None:
-    """c (1 − ε)^β: G = ω√πσ/(24 T^½) from the solved state is the row's g0 with that c; β = 0 is c."""
+    """c (1 − ε)^β: g0 = ω√πσ/(24 φ T^½) of the solved state is the row's g0 with that c; β = 0: c."""
     closures = Closures.of_preset("calibrated")
     beta = CALIBRATED.radial_inelasticity_exponent
     assert beta > 0

@@ -114,8 +114,8 @@ DEFAULT_RADIAL = RADIAL_MODELS[0]
 
 def inelastic_dense_constants(epsilon: float, constants: ClosureConstants = LITERATURE) -> ClosureConstants:
     """The constants with the dense coefficient c replaced by c (1 − ε)^β, the material's own."""
-    # More dissipative spheres collide more often per unit strain at a given T than kinetic theory's
-    # molecular chaos gives (docs/model-notes.md "Inelastic contact value"); β = 0 is the literature's c.
+    # At a given T, DEM spheres collide the more often, against kinetic theory's molecular chaos, the
+    # more dissipative they are (docs/model-notes.md "Inelastic contact value"); β = 0: the literature's c.
     # x**0.0 is 1.0 exactly, so the literature's rows are unchanged to the last bit.
     scale = (1.0 - epsilon) ** constants.radial_inelasticity_exponent
     return dataclasses.replace(constants, radial_dense=constants.radial_dense * scale)

@@ -244,9 +244,9 @@ inline void chialvoSundaresan2013DenseContact
 
 //- The constants with the dense coefficient c replaced by c (1 - eps)^beta,
 //  beta = radialInelasticityExponent: one material's own, computed once by
-//  Model.  More dissipative spheres collide more often per unit strain at a
-//  given T than the molecular chaos of kinetic theory gives (docs/model-notes.md
-//  "Inelastic contact value").  pow(x, 0) is 1 exactly, so with the
+//  Model.  At a given T, DEM spheres collide the more often, against the
+//  molecular chaos of kinetic theory, the more dissipative they are
+//  (docs/model-notes.md "Inelastic contact value").  pow(x, 0) is 1 exactly, so with the
 //  literature's beta = 0 every row is unchanged to the last bit
 inline ClosureConstants inelasticDenseConstants
 (
