@@ -1,5 +1,5 @@
 #!/bin/sh
-# The DEM points of issue 17's calibration (docs/dem.md "Calibration"): thirty-three (e, mu) pairs,
+# The DEM points of issue 17's calibration (docs/dem.md "Calibration"): thirty-six (e, mu) pairs,
 # reduced settings (N = 1000, 3 + 12 units of strain, 6 blocks of 2), one point at a time,
 # serial lmp under nice.  Each pair's points go to results/dem-cal/e<e>_mu<mu>/ (resumable).
 # Phase 5 runs (e, mu) = (0.8, 0.2), (0.8, 0.4): the first validation pairs, chosen before any of
@@ -11,11 +11,12 @@
 # mu = 0.15, had never been run).  Phase 12 validated the
 # preset refitted on phases 1-11 with the fit's quartic term, phase 13 the shipped
 # preset (the softened correlation length, refitted on phases 1-12 and the production reruns),
-# phase 14 the inelastic contact value c (1 - eps)^(1/2), refitted on phases 1-13.
+# phase 14 the inelastic contact value c (1 - eps)^(1/2), refitted on phases 1-13, and phase 15
+# the same constants again (two of its three kappa* = 1e6 points far below phic at phi = 0.56).
 # Phase "production" reruns fifteen states (fourteen at kappa* = 1e6 within about 0.015 of phic
 # or below it, one at 1e5) at the DEM's production settings (N = 2000, 5 + 20 units of strain)
 # into results/dem-cal-production/; `calibrate` judges a state run twice by its larger run.
-# Usage: tools/dem_calibration_grid.sh [phase ...]   (phases: 1-14, production; default 1-4)
+# Usage: tools/dem_calibration_grid.sh [phase ...]   (phases: 1-15, production; default 1-4)
 set -e
 cd "$(dirname "$0")/.."
 cs=".venv/bin/compliant-spheres"
@@ -58,6 +59,7 @@ for phase in ${*:-1 2 3 4}; do
         12) validate 0.7 0.35 0.58 0.9 0.15 0.60 0.8 0.45 0.56; continue ;;
         13) validate 0.85 0.1 0.60 0.7 0.15 0.58 0.9 0.25 0.56; continue ;;
         14) validate 0.9 0.35 0.56 0.75 0.1 0.60 0.8 0.25 0.58; continue ;;
+        15) validate 0.9 0.45 0.56 0.85 0.2 0.56 0.75 0.3 0.58; continue ;;
         production)
             productions 0.75 0.25 1e6 0.60 0.75 0.35 1e6 0.58 0.7 0.3 1e6 0.58 0.7 0.35 1e6 0.58 \
                 0.7 0.4 1e6 0.60 0.85 0.15 1e6 0.60 0.85 0.25 1e6 0.60 0.85 0.45 1e6 0.58 \
