@@ -125,7 +125,12 @@ def read_points(sources: Iterable[Path]) -> list[DemPoint]:
             points += [point_from_results(json.loads(path.read_text())) for path in found]
         else:
             raise out_of_range("points", str(source), "a points CSV or a folder of `dem` points")
-    return sorted(set(points), key=lambda p: (p.e, p.mu, p.kappa_star, p.phi, p.particles))
+    return sorted(set(points), key=run_order)
+
+
+def run_order(point: DemPoint) -> tuple[float, float, float, float, int]:
+    """The order of runs: by state (e, μ, κ*, φ), then by the number of spheres."""
+    return (point.e, point.mu, point.kappa_star, point.phi, point.particles)
 
 
 def largest_runs(points: Iterable[DemPoint]) -> list[DemPoint]:
@@ -135,7 +140,7 @@ def largest_runs(points: Iterable[DemPoint]) -> list[DemPoint]:
     "Calibration", the production reruns), so a state rerun with more spheres is judged by that run.
     """
     largest: dict[tuple[float, float, float, float], DemPoint] = {}
-    for point in sorted(set(points), key=lambda p: (p.e, p.mu, p.kappa_star, p.phi, p.particles)):
+    for point in sorted(set(points), key=run_order):
         largest[(point.e, point.mu, point.kappa_star, point.phi)] = point
     return list(largest.values())
 

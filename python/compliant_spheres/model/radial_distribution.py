@@ -113,7 +113,7 @@ DEFAULT_RADIAL = RADIAL_MODELS[0]
 
 
 def inelastic_dense_constants(epsilon: float, constants: ClosureConstants = LITERATURE) -> ClosureConstants:
-    """The constants with the dense coefficient c replaced by c (1 − ε)^β, the material's own."""
+    """The constants with the dense coefficient c (CS2013 eq. 31) replaced by c (1 − ε)^β, the material's."""
     # At a given T, DEM spheres collide the more often, against kinetic theory's molecular chaos, the
     # more dissipative they are (docs/model-notes.md "Inelastic contact value"); β = 0: the literature's c.
     # x**0.0 is 1.0 exactly, so the literature's rows are unchanged to the last bit.

@@ -242,7 +242,8 @@ inline void chialvoSundaresan2013DenseContact
 }
 
 
-//- The constants with the dense coefficient c replaced by c (1 - eps)^beta,
+//- The constants with the dense coefficient c (Chialvo & Sundaresan 2013
+//  eq. 31; eps: MODEL.md "Effective restitution") replaced by c (1 - eps)^beta,
 //  beta = radialInelasticityExponent: one material's own, computed once by
 //  Model.  At a given T, DEM spheres collide the more often, against the
 //  molecular chaos of kinetic theory, the more dissipative they are
