@@ -27,6 +27,7 @@ COMMANDS: tuple[str, ...] = (
     "dem_compare",
     "calibrate",
     "settled_bed",
+    "reference",
 )
 
 

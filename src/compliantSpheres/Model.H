@@ -140,6 +140,108 @@ class Model
             return m.resolvedYoungsModulus();
         }
 
+
+    // The state at a known T (shared by evaluate and evaluateAtTemperature)
+
+        //- L, s/p, regime, stresses, f, pPrime, nu, Gamma at (phi, u') and
+        //  x = T^(1/2), r = sigma u'/x, L/sigma; result.T is set. The
+        //  collisional stresses (before the network's, which do no work)
+        //  go to *working when given.
+        void completeState
+        (
+            const double phi,
+            const double shearRate,
+            const double x,
+            const double fluctuationRatio,
+            const double lengthRatio,
+            Result& result,
+            Stresses* working = nullptr
+        ) const
+        {
+            const double sigma = material_.sigma;
+            const bool dense = phi >= phic_;
+            const bool compliant = effects_.compliance;
+            result.L = lengthRatio*sigma;
+            result.ratio = stress_.stressRatio*fluctuationRatio;   // s/p = eta (kinetic network)
+
+            // Stresses (MODEL.md "Stresses and dissipation")
+            Stresses stresses;
+            if (dense && compliant)
+            {
+                result.regime = Regime::jammed;
+                stresses = jammedStresses(stress_, phi, shearRate, x);
+            }
+            else
+            {
+                result.regime = Regime::collisional;
+                double phiG = phi;
+                if (!compliant && limiters_.limitRigid && phi > rigidLimit_)
+                {
+                    // CFD mode: rigid spheres, g0 at phic - phicGap
+                    phiG = rigidLimit_;
+                    result.rigidLimited = true;
+                }
+                double g0, g0Prime;
+                closures_.radial->contact
+                (
+                    phiG, phic_, radialConstants_, g0, g0Prime
+                );
+                stresses = collisionalStresses
+                (
+                    stress_, phi, shearRate, x, g0, g0Prime
+                );
+            }
+
+            if (working) *working = stresses;
+
+            // The contact network (closures/NetworkOnset.H): the sharp
+            // onset's compaction is phi - phic where jammed, 0 below phic;
+            // an onset row's from phic - w on
+            const double delta = phi - phic_;
+            double compaction = delta;
+            double compactionSlope = 1;
+            bool networked = result.regime == Regime::jammed;
+            if (closures_.onset->compaction)
+            {
+                networked = delta > -onsetWidth_;
+                if (networked)
+                {
+                    compaction = closures_.onset->compaction
+                    (
+                        delta, onsetWidth_, halfInverseWidth_, compactionSlope
+                    );
+                }
+            }
+            if (networked)
+            {
+                addNetworkStresses
+                (
+                    stress_, phi, shearRate, x, fluctuationRatio, compaction,
+                    compactionSlope, stresses
+                );
+                if (!stress_.kineticNetwork && stresses.p > 0)
+                {
+                    // (eta p_coll + mu_el p_el)/p: the network's own ratio
+                    result.ratio = stresses.s/stresses.p;
+                }
+            }
+            result.p = stresses.p;
+            result.s = stresses.s;
+            result.collisionFrequency = stresses.collisionFrequency;
+            result.pPrime = stresses.pPrime;
+            result.nu = stresses.nu;
+            result.Gamma = dissipationRate
+            (
+                stress_, result.regime == Regime::jammed ? phic_ : phi,
+                lengthRatio, result.T, result.collisionFrequency
+            );
+            if (result.nu > limiters_.nuMax)
+            {
+                result.nu = limiters_.nuMax;
+                result.nuCapped = true;
+            }
+        }
+
 public:
 
     Model
@@ -374,83 +476,76 @@ public:
                     lengthRatio = bracket;
                 }
             }
-            result.L = lengthRatio*sigma;
-            result.ratio = stress_.stressRatio*fluctuationRatio;   // s/p = eta (kinetic network)
+            completeState(phi, shearRate, x, fluctuationRatio, lengthRatio, result);
+            return result;
+        }
 
-            // Stresses (MODEL.md "Stresses and dissipation")
-            Stresses stresses;
-            if (dense && compliant)
+        //- The state at a GIVEN T (no local T solve): the balance of
+        //  fluctuation energy with conduction (issue 30, docs/model-notes.md
+        //  "Conduction") transports T and needs the stresses, f and Gamma
+        //  there. B, F, r and L as evaluate's: r = sigma u'/T^(1/2) (its
+        //  simple-shear limit (A B)^(-1/2) at T = 0), L/sigma = max(1, F r).
+        //  At the T evaluate returns this gives evaluate's outputs (with
+        //  iterations 0).  The collisional stresses, which do the work
+        //  s_coll u' - p_coll div(u), go to *working when given.
+        Result evaluateAtTemperature
+        (
+            double phi,
+            double shearRate,
+            double T,
+            Stresses* working = nullptr
+        ) const
+        {
+            if (!(phi >= 0 && phi < 1))
             {
-                result.regime = Regime::jammed;
-                stresses = jammedStresses(stress_, phi, shearRate, x);
+                throwInputError("phi", phi, "0 <= phi < 1");
             }
-            else
+            if (!(shearRate >= 0 && shearRate <= std::numeric_limits<double>::max()))
             {
-                result.regime = Regime::collisional;
-                double phiG = phi;
-                if (!compliant && limiters_.limitRigid && phi > rigidLimit_)
-                {
-                    // CFD mode: rigid spheres, g0 at phic - phicGap
-                    phiG = rigidLimit_;
-                    result.rigidLimited = true;
-                }
-                double g0, g0Prime;
-                closures_.radial->contact
-                (
-                    phiG, phic_, radialConstants_, g0, g0Prime
-                );
-                stresses = collisionalStresses
-                (
-                    stress_, phi, shearRate, x, g0, g0Prime
-                );
+                throwInputError("shearRate", shearRate, "0 <= shearRate < inf [1/s]");
+            }
+            if (!(T >= 0 && T <= std::numeric_limits<double>::max()))
+            {
+                throwInputError("T", T, "0 <= T < inf [m^2/s^2]");
+            }
+            if (phi >= phic_ && !effects_.compliance && !limiters_.limitRigid)
+            {
+                return Result::inadmissible();                  // MODEL.md: outside the theory
             }
 
-            // The contact network (closures/NetworkOnset.H): the sharp
-            // onset's compaction is phi - phic where jammed, 0 below phic;
-            // an onset row's from phic - w on
-            const double delta = phi - phic_;
-            double compaction = delta;
-            double compactionSlope = 1;
-            bool networked = result.regime == Regime::jammed;
-            if (closures_.onset->compaction)
+            Result result;
+            result.rcpLimited = false;
+            result.rigidLimited = false;
+            result.nuCapped = false;
+            result.iterations = 0;
+            double bracket = 1;
+            if (effects_.correlation)
             {
-                networked = delta > -onsetWidth_;
-                if (networked)
+                double phiB = phi;
+                if (phi > rcpLimit_)
                 {
-                    compaction = closures_.onset->compaction
-                    (
-                        delta, onsetWidth_, halfInverseWidth_, compactionSlope
-                    );
+                    phiB = rcpLimit_;
+                    result.rcpLimited = true;
                 }
-            }
-            if (networked)
-            {
-                addNetworkStresses
+                bracket = closures_.correlation->bracket
                 (
-                    stress_, phi, shearRate, x, fluctuationRatio, compaction,
-                    compactionSlope, stresses
+                    phiB, phic_, correlationSlope_, softeningPerShearRate_*shearRate,
+                    closures_.constants
                 );
-                if (!stress_.kineticNetwork && stresses.p > 0)
-                {
-                    // (eta p_coll + mu_el p_el)/p: the network's own ratio
-                    result.ratio = stresses.s/stresses.p;
-                }
             }
-            result.p = stresses.p;
-            result.s = stresses.s;
-            result.collisionFrequency = stresses.collisionFrequency;
-            result.pPrime = stresses.pPrime;
-            result.nu = stresses.nu;
-            result.Gamma = dissipationRate
-            (
-                stress_, result.regime == Regime::jammed ? phic_ : phi,
-                lengthRatio, result.T, result.collisionFrequency
-            );
-            if (result.nu > limiters_.nuMax)
+            const double x = std::sqrt(T);
+            const double sigmaShearRate = material_.sigma*shearRate;
+            const double fluctuationRatio =
+                x > 0 ? sigmaShearRate/x : 1/std::sqrt(temperatureCoefficient_*bracket);
+            double lengthRatio = 1;
+            if (effects_.correlation)
             {
-                result.nu = limiters_.nuMax;
-                result.nuCapped = true;
+                const double scale =
+                    correlationFactor(sqrtTemperatureCoefficient_, bracket)*fluctuationRatio;
+                lengthRatio = scale > 1 ? scale : 1;
             }
+            result.T = T;
+            completeState(phi, shearRate, x, fluctuationRatio, lengthRatio, result, working);
             return result;
         }
 };

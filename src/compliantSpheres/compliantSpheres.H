@@ -45,5 +45,6 @@
 #include "Regime.H"
 #include "Result.H"
 #include "Model.H"
+#include "closures/Conductivity.H"
 
 #endif

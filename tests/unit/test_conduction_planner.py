@@ -117,7 +117,8 @@ def test_thick_chute_at_a_steep_angle_does_not_need_conduction(glass) -> None:
     assert verdict.error == pytest.approx(CONDUCTION_ERROR_PER_LENGTH * 1.0601 / 100, rel=1e-4)
     assert verdict.error < 0.05 and verdict.tolerance == 0.05
     text = format_plan(plan)
-    assert "conduction: not needed" in text and "the CFD model here is local" not in text
+    assert "conduction: not needed" in text and "kept: the plan's effects carry" not in text
+    assert not plan.effects.conduction
     assert "lambda = 0.00053 m = 1.06 sigma" in text and "length = 0.05 m = 100 sigma" in text
 
 
@@ -136,7 +137,8 @@ def test_layer_near_h_stop_needs_conduction(glass) -> None:
     assert verdict.error > 1.0
     text = format_plan(plan)
     assert "conduction: needed" in text
-    assert "the CFD model here is local (no conduction" in text and f"{verdict.error:.0%}" in text
+    assert "kept: the plan's effects carry +conduction" in text and f"{verdict.error:.0%}" in text
+    assert plan.effects.conduction and plan.effects.spelling().endswith("+conduction")
     assert "near h_stop" in text
 
 
@@ -144,7 +146,9 @@ def test_plan_command_reports_conduction(tmp_path: Path, project_root: Path) -> 
     """`plan` prints the verdict, --json the same numbers; without length one line and null."""
     text = (project_root / "tutorials" / "fluidisedBed" / "scene.toml").read_text()
     scene = tmp_path / "bed.toml"
-    scene.write_text(text.replace("tolerance = 0.01 ", "length = 0.003\ntolerance = 0.01 "))
+    with_length = text.replace("tolerance = 0.01 ", "length = 0.003\ntolerance = 0.01 ")
+    # effects = "plan" would now carry +conduction, which fluidisedBed refuses by name (below)
+    scene.write_text(with_length.replace('effects = "plan"', 'effects = "all"'))
     done = subprocess.run([*COMMAND, "plan", str(scene)], capture_output=True, text=True)
     assert done.returncode == 0, done.stderr
     assert "conduction: needed" in done.stdout and "length = 0.003 m = 10 sigma" in done.stdout
@@ -152,7 +156,13 @@ def test_plan_command_reports_conduction(tmp_path: Path, project_root: Path) -> 
     data = json.loads(done.stdout)["conduction"]
     assert data["needed"] and data["length"] == 0.003 and data["length_sigma"] == pytest.approx(10.0)
     assert data["error"] == pytest.approx(CONDUCTION_ERROR_PER_LENGTH * data["conduction_length_sigma"] / 10)
-    assert data["tolerance"] == 0.01 and data["quantity"] == "T" and "local" in data["cfd"]
+    assert data["tolerance"] == 0.01 and data["quantity"] == "T" and "+conduction" in data["cfd"]
+    scene.write_text(with_length)
+    done = subprocess.run([*COMMAND, "plan", str(scene)], capture_output=True, text=True)
+    assert done.returncode == 2 and "Traceback" not in done.stderr
+    assert "+conduction' is out of range for scene kind 'fluidisedBed'" in done.stderr
+    kinds = "homogeneousShear, settlingColumn, inclinedChute"
+    assert f"a kind that writes T's boundary conditions: {kinds}" in done.stderr
     original = project_root / "tutorials" / "fluidisedBed" / "scene.toml"
     done = subprocess.run([*COMMAND, "plan", str(original), "--json"], capture_output=True, text=True)
     assert json.loads(done.stdout)["conduction"] is None

@@ -5,7 +5,7 @@ from .controls import Limiters, SolveControls
 from .correlation_length import CORRELATION_LENGTHS, CORRELATION_MODELS
 from .critical_volume_fraction import PHIC_CLOSURES, PHIC_MODELS, critical_volume_fraction
 from .effective_restitution import RESTITUTION_CLOSURES, RESTITUTION_MODELS, effective_restitution
-from .effects import EFFECT_NAMES, Effects
+from .effects import EFFECT_NAMES, TRANSPORT_EFFECTS, Effects
 from .material import Material
 from .network_onset import NETWORK_ONSETS, ONSET_MODELS
 from .network_stress_ratio import NETWORK_MODELS, NETWORK_STRESS_RATIOS
@@ -32,6 +32,7 @@ __all__ = [
     "REGIMES",
     "RESTITUTION_CLOSURES",
     "RESTITUTION_MODELS",
+    "TRANSPORT_EFFECTS",
     "ClosureConstants",
     "Closures",
     "CompliantSpheres",

@@ -39,7 +39,7 @@ length h, estimates the relative error of leaving conduction out as CONDUCTION_E
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 from itertools import product
 from typing import Any
 
@@ -252,8 +252,9 @@ class Plan:
 
     @property
     def effects(self) -> Effects:
-        """The effects the scene should run."""
-        return self.chosen.effects
+        """The effects the scene should run: the chosen local set, with conduction when it is needed."""
+        needed = self.conduction is not None and self.conduction.needed
+        return replace(self.chosen.effects, conduction=True) if needed else self.chosen.effects
 
 
 class Planner:
@@ -415,7 +416,7 @@ def format_plan(plan: Plan) -> str:
 
 
 def cfd_note(verdict: ConductionVerdict) -> str:
-    """What a needed conduction means for the CFD run here ("" when not needed)."""
+    """What a needed conduction means for the CFD run ("" when not needed)."""
     if not verdict.needed:
         return ""
     near_stop = (
@@ -424,8 +425,9 @@ def cfd_note(verdict: ConductionVerdict) -> str:
         else ""
     )
     return (
-        "the CFD model here is local (no conduction: the OpenFOAM library does not implement it yet): "
-        f"expect its layer-averaged T and flow to be off by about {verdict.error:.0%}{near_stop}"
+        "kept: the plan's effects carry +conduction (the OpenFOAM model then solves T's balance; the kinds "
+        "that write T's wall conditions accept it, the others refuse it by name); without it expect the "
+        f"layer-averaged T and flow to be off by about {verdict.error:.0%}{near_stop}"
     )
 
 

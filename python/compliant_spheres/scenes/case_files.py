@@ -25,6 +25,12 @@ LIBRARY = '"libcompliantSpheres.so"'
 ALPHA_MAX = 0.65  # the particle phase's alphaMax (MULES bounds α by it)
 
 
+def effect_words(effects: Effects) -> list[str]:
+    """The `effects` word list of compliantSpheresCoeffs: the local ones (or none), then conduction if on."""
+    words = list(effects.local().enabled()) or ["none"]
+    return [*words, "conduction"] if effects.conduction else words
+
+
 def model_coefficients(scene: Scene) -> dict[str, Any]:
     """The `compliantSpheresCoeffs` dictionary of a scene (keywords of the C++ model)."""
     m, options = scene.material, scene.model
@@ -35,7 +41,7 @@ def model_coefficients(scene: Scene) -> dict[str, Any]:
         "e": m.e,
         "mu": m.mu,
         "beta0": m.beta0,
-        "effects": list(Effects.parse(options.effects).enabled()) or ["none"],
+        "effects": effect_words(Effects.parse(options.effects)),
         "radialDistribution": closures.radial,
         "effectiveRestitution": closures.restitution,
         "rcpGap": options.rcp_gap,
@@ -211,9 +217,10 @@ def control_dict(scene: Scene) -> dict[str, Any]:
     }
 
 
-def fv_schemes() -> dict[str, Any]:
-    """system/fvSchemes: second order in space, Euler in time (as Debian's fluidisedBed)."""
-    return {
+def fv_schemes(conduction: bool = False) -> dict[str, Any]:
+    """system/fvSchemes: second order in space, Euler in time (as Debian's fluidisedBed); with the
+    conduction effect, T's advection (upwind: T stays >= 0) and its Laplacian by name."""
+    schemes = {
         "ddtSchemes": {"default": "Euler"},
         "gradSchemes": {"default": "Gauss linear"},
         "divSchemes": DictProxy_from(
@@ -232,6 +239,10 @@ def fv_schemes() -> dict[str, Any]:
         "interpolationSchemes": {"default": "linear"},
         "snGradSchemes": {"default": "uncorrected", "bounded": "uncorrected"},
     }
+    if conduction:  # the names compliantSpheresModel::correctTemperature gives its terms
+        schemes["divSchemes"]["div(alphaRhoPhi,Theta)"] = "Gauss upwind"
+        schemes["laplacianSchemes"]["laplacian(kappa,Theta)"] = "Gauss linear uncorrected"
+    return schemes
 
 
 def DictProxy_from(items: list[tuple[str, Any]]) -> DictProxy:
@@ -353,6 +364,6 @@ def write_common(
         ras["kineticTheoryCoeffs"] = {"alphaMax": wall_slip_alpha_max}
     write_dictionary(constant / "turbulenceProperties.particles", {"simulationType": "RAS", "RAS": ras})
     write_dictionary(system / "controlDict", control_dict(scene))
-    write_dictionary(system / "fvSchemes", fv_schemes())
+    write_dictionary(system / "fvSchemes", fv_schemes(Effects.parse(scene.model.effects).conduction))
     write_dictionary(system / "fvSolution", fv_solution(scene.numerics))
     write_dictionary(system / "decomposeParDict", decompose_par_dict(scene.parallel.ranks))

@@ -46,3 +46,4 @@ class SceneKind:
     homogeneous_state: Callable[[Scene], tuple[float, float]] | None = None
     validate: Callable[[Scene], None] | None = None  # checks across sections (ValueError naming the key)
     cell_size: Callable[[Scene], float] | None = None  # the smallest cell's size [m] (elastic time step)
+    conduction: bool = False  # its case writer writes 0/Theta.particles (T's boundary conditions, issue 30)

@@ -13,8 +13,8 @@ from ..model.planner import plan_effects, plan_from_table
 from ..model.stiffness import StiffnessChoice, StiffnessPlanner, elastic_wave_speed
 from ..openfoam.folders import check_name
 from .kind import SceneKind
-from .registry import scene_kind
-from .rheologies import check_kind, check_planned
+from .registry import SCENE_KINDS, scene_kind
+from .rheologies import check_conduction, check_kind, check_planned
 from .schema import MATERIAL_KEYS, SECTIONS, Scene, check_ranges, material_from_table, section
 
 
@@ -43,6 +43,8 @@ def scene_from_dict(raw: dict[str, Any], default_name: str = "scene") -> Scene:
         Effects.parse(scene.model.effects)
         scene.reference()  # every model rule of MODEL.md, before any case is written
         check_kind(scene.model.rheology, scene.kind)  # the kinds that accept the rheology
+        transporting = tuple(k.name for k in SCENE_KINDS.values() if k.conduction)
+        check_conduction(scene.model.rheology, scene.model.effects, scene.kind, transporting)
         scene.rheology_model()  # its own rules (muI: the grains' stiffness, its constants)
     except ValueError as error:
         key = str(error).split(" ", 1)[0]

@@ -25,6 +25,7 @@ class Rheology:
     kinds: tuple[str, ...] | None  # the scene kinds that accept it; None: every kind
     wall_slip: bool  # Debian's JohnsonJacksonParticleSlip runs with it (it needs g0)
     planned: bool  # the effects and stiffness planners (model/planner.py, stiffness.py) plan for it
+    conduction: bool = False  # it has a granular temperature the conduction effect can transport
 
 
 def compliant_spheres_reference(scene: Scene) -> Any:
@@ -61,7 +62,7 @@ def mu_i_reference(scene: Scene) -> MuI:
 RHEOLOGIES: dict[str, Rheology] = {
     row.name: row
     for row in (
-        Rheology("compliantSpheres", "compliantSpheres", compliant_spheres_reference, None, True, True),
+        Rheology("compliantSpheres", "compliantSpheres", compliant_spheres_reference, None, True, True, True),
         Rheology("muI", "muI", mu_i_reference, ("inclinedChute",), False, False),
     )
 }
@@ -81,6 +82,23 @@ def check_planned(name: str, key: str, value: str) -> None:
         raise ValueError(
             f'model.{key} = "plan" is out of range for model.rheology = {name!r}; admissible: a value '
             "given in the scene (the planners plan compliantSpheres' effects and stiffness)"
+        )
+
+
+def check_conduction(name: str, effects: str, kind: str, accepting: tuple[str, ...]) -> None:
+    """A ValueError when the scene asks for conduction and the rheology or the kind (not one of the
+    `accepting` kinds, those whose case writer has T's boundary conditions) cannot have it."""
+    if "conduction" not in effects.replace(",", "+").split("+"):
+        return
+    if not rheology(name).conduction:
+        raise ValueError(
+            f"model.effects = {effects!r} is out of range for model.rheology = {name!r}; admissible: "
+            "effects without conduction (the rheology has no granular temperature to transport)"
+        )
+    if kind not in accepting:
+        raise ValueError(
+            f"model.effects = {effects!r} is out of range for scene kind {kind!r}; admissible: effects "
+            f"without conduction, or a kind that writes T's boundary conditions: {', '.join(accepting)}"
         )
 
 

@@ -38,10 +38,27 @@ void Foam::compliantSpheresCoefficients::readEffects()
           + std::string(::compliantSpheres::Effects::admissibleSpelling())
         );
     }
+    // `conduction` is the one transport effect (issue 30): not a switch of
+    // the local core, so it is taken out here; the rest is the core's
     std::string spelling;
     for (const word& name : names)
     {
+        if (name == "conduction")
+        {
+            conduction_ = true;
+            continue;
+        }
         spelling += (spelling.empty() ? "" : "+") + name;
+    }
+    if (spelling.empty())
+    {
+        fail
+        (
+            "effects",
+            "effects = (conduction) is out of range; admissible: conduction "
+            "together with the local effects (all, none or their names), "
+            "e.g. (all conduction)"
+        );
     }
     try
     {
@@ -127,6 +144,41 @@ void Foam::compliantSpheresCoefficients::readFullPressureGradient()
 }
 
 
+void Foam::compliantSpheresCoefficients::readConductivity()
+{
+    // The closure family of kappa (closures/Conductivity.H); read with
+    // conduction on only, and refused by name without it (it would do
+    // nothing)
+    const bool given = dict_.found("conductivity", keyType::LITERAL);
+    if (given && !conduction_)
+    {
+        fail
+        (
+            "conductivity",
+            "conductivity is given but conduction is off; admissible: "
+            "conductivity only with conduction in effects, e.g. effects "
+            "(all conduction)"
+        );
+    }
+    const std::string name =
+        given
+      ? std::string(dict_.get<word>("conductivity", keyType::LITERAL))
+      : std::string(::compliantSpheres::conductivities[0].name);
+    try
+    {
+        conductivity_ = &::compliantSpheres::selectClosure
+        (
+            ::compliantSpheres::conductivities,
+            ::compliantSpheres::conductivityKeyword, name
+        );
+    }
+    catch (const ::compliantSpheres::InputError& error)
+    {
+        fail("conductivity", error.what());
+    }
+}
+
+
 // * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
 
 Foam::compliantSpheresCoefficients::compliantSpheresCoefficients
@@ -145,9 +197,12 @@ Foam::compliantSpheresCoefficients::compliantSpheresCoefficients
             "radialDistribution", "effectiveRestitution", "correlationLength",
             "criticalVolumeFraction", "networkStressRatio", "networkOnset",
             "closures", "rcpGap", "phicGap", "nuMax", "tolerance",
-            "maxIterations", "fullPressureGradient", "pressureFlux", "Prt"
+            "maxIterations", "fullPressureGradient", "pressureFlux",
+            "conductivity", "Prt"
         }
     ),
+    conduction_(false),
+    conductivity_(nullptr),
     fullPressureGradient_(false),
     secantPressureFlux_(true)
 {
@@ -188,6 +243,7 @@ Foam::compliantSpheresCoefficients::compliantSpheresCoefficients
 
     readFullPressureGradient();
     secantPressureFlux_ = readSecantPressureFlux();
+    readConductivity();
 }
 
 

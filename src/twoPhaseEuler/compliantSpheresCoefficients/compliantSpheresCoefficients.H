@@ -97,6 +97,12 @@ class compliantSpheresCoefficients
         ::compliantSpheres::Limiters limiters_;
         ::compliantSpheres::SolveControls solveControls_;
 
+        //- The transport effect conduction (issue 30): T from its balance
+        bool conduction_;
+
+        //- Its conductivity closure (closures/Conductivity.H)
+        const ::compliantSpheres::ConductivityClosure* conductivity_;
+
         //- Add the part of grad(p) the solver misses (compliantSpheresModel.H)
         bool fullPressureGradient_;
         bool secantPressureFlux_;
@@ -115,6 +121,9 @@ class compliantSpheresCoefficients
 
         //- The switch fullPressureGradient (on/off; default off)
         void readFullPressureGradient();
+
+        //- The conductivity closure (conduction on only)
+        void readConductivity();
 
 
 public:
@@ -161,6 +170,18 @@ public:
         const ::compliantSpheres::SolveControls& solveControls() const
         {
             return solveControls_;
+        }
+
+        //- conduction in effects: T solved from its balance (issue 30)
+        bool conduction() const
+        {
+            return conduction_;
+        }
+
+        //- The conductivity closure (the default row without conduction)
+        const ::compliantSpheres::ConductivityClosure& conductivity() const
+        {
+            return *conductivity_;
         }
 
         bool fullPressureGradient() const

@@ -37,6 +37,54 @@ using Foam::particlePhase::modelVolumeFraction;
 using Foam::particlePhase::uniformValue;
 using Foam::particlePhase::stateField;
 
+namespace
+{
+
+//- Whether compliantSpheresCoeffs' effects name conduction (read before the
+//  coefficients, since Theta's construction depends on it)
+bool conductionIn(const Foam::dictionary& coeffs)
+{
+    if (!coeffs.found("effects", Foam::keyType::LITERAL)) return false;
+    Foam::ITstream& is = coeffs.lookup("effects", Foam::keyType::LITERAL);
+    for (const Foam::token& item : is)
+    {
+        if (item.isWord() && item.wordToken() == "conduction") return true;
+    }
+    return false;
+}
+
+//- Theta's values: read from 0/ (with its boundary conditions) when
+//  conduction transports it, else 0 (a state field of the local solve, not
+//  read). Not registered: the model's Theta_ takes them over under its own
+//  registered name.
+Foam::tmp<Foam::volScalarField> temperatureField
+(
+    const Foam::volVectorField& U,
+    const bool transported
+)
+{
+    using namespace Foam;
+    const IOobject io
+    (
+        IOobject::groupName("Theta", U.group()),
+        U.time().timeName(),
+        U.mesh(),
+        transported ? IOobject::MUST_READ : IOobject::NO_READ,
+        IOobject::NO_WRITE,
+        false
+    );
+    if (transported)
+    {
+        return tmp<volScalarField>::New(io, U.mesh());
+    }
+    return tmp<volScalarField>::New
+    (
+        io, U.mesh(), dimensionedScalar(sqr(dimVelocity), Zero)
+    );
+}
+
+} // End anonymous namespace
+
 
 // * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
 
@@ -58,6 +106,16 @@ void Foam::RASModels::compliantSpheresModel::readCoefficients()
     model_ = coefficients.model();
     fullPressureGradient_ = coefficients.fullPressureGradient();
     secantFlux_ = coefficients.secantPressureFlux();
+    if (coefficients.conduction() != conduction_)
+    {
+        // Theta was constructed (read from 0/ or not) for the other choice
+        FatalIOErrorInFunction(this->coeffDict_)
+            << typeName << ": effects gained or lost conduction while the run"
+            << " went on; admissible: the choice the run started with"
+            << exit(FatalIOError);
+    }
+    conductivityCoefficient_ =
+        coefficients.conductivity().coefficient(coefficients.material().e);
 
     const ::compliantSpheres::Material& material = model_->material();
     Info<< typeName << ": phase " << phase_.name()
@@ -68,6 +126,7 @@ void Foam::RASModels::compliantSpheresModel::readCoefficients()
         << ", beta0 " << material.beta0
         << ", kn " << model_->contactStiffness()
         << ", effects " << model_->effects().str().c_str()
+        << (conduction_ ? "+conduction" : "")
         << ", radialDistribution " << model_->closures().radial->name
         << ", effectiveRestitution " << model_->closures().restitution->name
         << ", fullPressureGradient "
@@ -86,6 +145,12 @@ void Foam::RASModels::compliantSpheresModel::readCoefficients()
         << ", tauc " << model_->contactDuration()
         << ", nuMax " << model_->limiters().nuMax
         << endl;
+    if (conduction_)
+    {
+        Info<< typeName << ": conduction on, conductivity "
+            << coefficients.conductivity().name << ", M "
+            << conductivityCoefficient_ << endl;
+    }
     warnStiffUnderFinalCorrection();
 }
 
@@ -103,6 +168,23 @@ Foam::RASModels::compliantSpheresModel::evaluate
     const scalar shearRate = std::sqrt(2*(deviatoricD && deviatoricD));
     const scalar divU = tr(D);
     return model_->evaluate(modelVolumeFraction(alpha), shearRate, divU);
+}
+
+
+::compliantSpheres::Result
+Foam::RASModels::compliantSpheresModel::evaluateAt
+(
+    const scalar alpha,
+    const tensor& gradU,
+    const scalar T
+) const
+{
+    const symmTensor deviatoricD(dev(symm(gradU)));
+    const scalar shearRate = std::sqrt(2*(deviatoricD && deviatoricD));
+    return model_->evaluateAtTemperature
+    (
+        modelVolumeFraction(alpha), shearRate, max(T, scalar(0))
+    );
 }
 
 
@@ -169,9 +251,192 @@ void Foam::RASModels::compliantSpheresModel::correctFluxSlope()
 }
 
 
+void Foam::RASModels::compliantSpheresModel::correctTemperature
+(
+    const volTensorField& gradU
+)
+{
+    // The balance of fluctuation energy with conduction (issue 30;
+    // docs/model-notes.md "Conduction"): each term is the local model's
+    // at the last iterate T* of T (Picard), with the dissipation Gamma
+    // and, where the flow expands, the work p_coll div(u) implicit as
+    // (Gamma/T*) T, the production s_coll u' - p_coll div(u) explicit: at
+    // convergence T* = T, so the steady state is the balance's exactly.
+    const volScalarField& alpha = this->alpha_;
+    const ::compliantSpheres::Material& material = model_->material();
+    const scalar phic = model_->criticalVolumeFraction();
+    const fvMesh& mesh = this->mesh_;
+
+    // T* from below: a fraction of the local T (so that a cold start, T = 0,
+    // where production and dissipation both vanish, grows) and a tiny
+    // absolute value (Gamma/T* finite where the local T is 0 too)
+    const scalar temperatureFloor = 1e-6;
+    const scalar smallTemperature = 1e-30;
+
+    auto internalField = [&](const char* name, const dimensionSet& dims)
+    {
+        return volScalarField::Internal
+        (
+            IOobject(IOobject::groupName(name, this->U_.group()), mesh.time().timeName(), mesh),
+            mesh,
+            dimensionedScalar(dims, Zero)
+        );
+    };
+    volScalarField::Internal production
+    (
+        internalField("conductionProduction", dimPressure/dimTime)
+    );
+    volScalarField::Internal sink
+    (
+        internalField("conductionSink", dimDensity/dimTime)
+    );
+    volScalarField::Internal localTemperature
+    (
+        internalField("localTheta", sqr(dimVelocity))
+    );
+
+    try
+    {
+        scalarField& kappa = kappa_.primitiveFieldRef();
+        forAll(alpha, celli)
+        {
+            const symmTensor D(symm(gradU[celli]));
+            const symmTensor deviatoricD(dev(D));
+            const scalar shearRate = std::sqrt(2*(deviatoricD && deviatoricD));
+            const scalar divU = tr(D);
+            const scalar phi = modelVolumeFraction(alpha[celli]);
+
+            const ::compliantSpheres::Result local =
+                model_->evaluate(phi, shearRate, divU);
+            localTemperature[celli] = std::isfinite(local.T) ? local.T : 0;
+
+            const scalar T = max
+            (
+                max(Theta_[celli], temperatureFloor*localTemperature[celli]),
+                smallTemperature
+            );
+            ::compliantSpheres::Stresses working;
+            const ::compliantSpheres::Result state =
+                model_->evaluateAtTemperature(phi, shearRate, T, &working);
+            const scalar work = working.s*shearRate - working.p*divU;
+            production[celli] = max(work, scalar(0));
+            sink[celli] = (state.Gamma + max(-work, scalar(0)))/T;
+            kappa[celli] = ::compliantSpheres::conductivity
+            (
+                conductivityCoefficient_, material.rhoP, material.sigma,
+                state.regime == ::compliantSpheres::Regime::jammed ? phic : phi,
+                state.collisionFrequency
+            );
+            if (!std::isfinite(sink[celli]) || !std::isfinite(kappa[celli]))
+            {
+                FatalErrorInFunction
+                    << typeName << ": no finite balance of fluctuation energy"
+                    << " in cell " << celli << " (alpha " << alpha[celli]
+                    << ", T " << Theta_[celli] << ", grad(U) "
+                    << gradU[celli] << ")" << exit(FatalError);
+            }
+        }
+
+        // kappa on the boundary faces, at the face's state (the Laplacian's
+        // face values there; what the T wall conditions read)
+        forAll(alpha.boundaryField(), patchi)
+        {
+            const fvPatchScalarField& alphaFaces = alpha.boundaryField()[patchi];
+            if (alphaFaces.coupled()) continue;
+            const fvPatchTensorField& gradUFaces = gradU.boundaryField()[patchi];
+            const fvPatchScalarField& thetaFaces = Theta_.boundaryField()[patchi];
+            scalarField& faces = kappa_.boundaryFieldRef()[patchi];
+            forAll(alphaFaces, facei)
+            {
+                const scalar phi = modelVolumeFraction(alphaFaces[facei]);
+                const ::compliantSpheres::Result state =
+                    evaluateAt(alphaFaces[facei], gradUFaces[facei], thetaFaces[facei]);
+                faces[facei] = ::compliantSpheres::conductivity
+                (
+                    conductivityCoefficient_, material.rhoP, material.sigma,
+                    state.regime == ::compliantSpheres::Regime::jammed ? phic : phi,
+                    state.collisionFrequency
+                );
+            }
+        }
+    }
+    catch (const ::compliantSpheres::InputError& error)
+    {
+        FatalErrorInFunction
+            << typeName << ": " << error.what() << nl
+            << "    (the particle velocity gradient or T is not finite)"
+            << exit(FatalError);
+    }
+    kappa_.correctBoundaryConditions();
+
+    // Where the phase is absent every term vanishes with alpha: a weight
+    // of residualAlpha relaxes T there to the local T (negligible where
+    // alpha >> residualAlpha), so that the matrix stays regular
+    volScalarField::Internal residual
+    (
+        internalField("conductionResidual", dimDensity/dimTime)
+    );
+    residual.field() =
+        1.5*material.rhoP*phase_.residualAlpha().value()
+       /mesh.time().deltaTValue();
+
+    fvScalarMatrix temperatureEqn
+    (
+        1.5*
+        (
+            fvm::ddt(alpha, this->rho_, Theta_)
+          + fvm::div(this->alphaRhoPhi_, Theta_, "div(alphaRhoPhi,Theta)")
+          - fvm::Sp(fvc::ddt(alpha, this->rho_) + fvc::div(this->alphaRhoPhi_), Theta_)
+        )
+      - fvm::laplacian(kappa_, Theta_, "laplacian(kappa,Theta)")
+     ==
+        production
+      - fvm::Sp(sink + residual, Theta_)
+      + residual*localTemperature
+    );
+    temperatureEqn.relax();
+    temperatureEqn.solve();
+    Theta_.max(dimensionedScalar(sqr(dimVelocity), Zero));
+
+    // The cells of grains (phi >= 1e-3) whose T the conduction sets:
+    // |T/T_local - 1| > 1 % (in the air T is the local one's by the
+    // residual weight, and either is ~ 0)
+    label departed = 0;
+    label grains = 0;
+    scalar largest = 0;
+    forAll(Theta_, celli)
+    {
+        if (!(localTemperature[celli] > 0) || alpha[celli] < 1e-3) continue;
+        ++grains;
+        const scalar departure = mag(Theta_[celli]/localTemperature[celli] - 1);
+        largest = max(largest, departure);
+        if (departure > 0.01) ++departed;
+    }
+    reduce(departed, sumOp<label>());
+    reduce(grains, sumOp<label>());
+    reduce(largest, maxOp<scalar>());
+    Info<< typeName << ": conduction: conduction-set cells " << departed
+        << " of " << grains << " with grains (|T/T_local - 1| > 0.01),"
+        << " largest |T/T_local - 1| " << largest << endl;
+}
+
+
 void Foam::RASModels::compliantSpheresModel::correctNut()
 {
+    correctState(true);
+}
+
+
+void Foam::RASModels::compliantSpheresModel::correctState
+(
+    const bool solveTemperature
+)
+{
     const volTensorField gradU(fvc::grad(this->U_));
+    if (conduction_ && solveTemperature)
+    {
+        correctTemperature(gradU);
+    }
     const volScalarField& alpha = this->alpha_;
 
     const scalar rhoP = model_->material().rhoP;
@@ -226,8 +491,11 @@ void Foam::RASModels::compliantSpheresModel::correctNut()
 
         forAll(alpha, celli)
         {
+            // With conduction, at the transported T; else the local solve
             const ::compliantSpheres::Result result =
-                evaluate(alpha[celli], gradU[celli]);
+                conduction_
+              ? evaluateAt(alpha[celli], gradU[celli], Theta_[celli])
+              : evaluate(alpha[celli], gradU[celli]);
 
             if (!std::isfinite(result.T) || !std::isfinite(result.nu))
             {
@@ -295,12 +563,15 @@ void Foam::RASModels::compliantSpheresModel::correctNut()
                 dissipationRate_.boundaryFieldRef()[patchi]
             };
 
+            const scalarField thetaFaces(Theta_.boundaryField()[patchi]);
             forAll(alphaFaces, facei)
             {
                 assign
                 (
                     faces, facei,
-                    evaluate(alphaFaces[facei], gradUFaces[facei]),
+                    conduction_
+                  ? evaluateAt(alphaFaces[facei], gradUFaces[facei], thetaFaces[facei])
+                  : evaluate(alphaFaces[facei], gradUFaces[facei]),
                     alphaFaces[facei]
                 );
             }
@@ -358,8 +629,7 @@ Foam::RASModels::compliantSpheresModel::compliantSpheresModel
     Theta_
     (
         stateField("Theta", U, IOobject::AUTO_WRITE),
-        U.mesh(),
-        dimensionedScalar(sqr(dimVelocity), Zero)
+        temperatureField(U, conductionIn(this->coeffDict_))
     ),
     pParticle_
     (
@@ -408,7 +678,18 @@ Foam::RASModels::compliantSpheresModel::compliantSpheresModel
         stateField("nuFric", U, IOobject::NO_WRITE),
         U.mesh(),
         dimensionedScalar(sqr(dimLength)/dimTime, Zero)
-    )
+    ),
+    kappa_
+    (
+        stateField
+        (
+            "kappa", U,
+            conductionIn(this->coeffDict_) ? IOobject::AUTO_WRITE : IOobject::NO_WRITE
+        ),
+        U.mesh(),
+        dimensionedScalar(dimDensity*sqr(dimLength)/dimTime, Zero)
+    ),
+    conduction_(conductionIn(this->coeffDict_))
 {
     if (type == typeName)
     {
@@ -419,8 +700,9 @@ Foam::RASModels::compliantSpheresModel::compliantSpheresModel
 
     // twoPhaseEulerFoam corrects the particle stresses only at the end of
     // a time step, so the first momentum equation would otherwise use the
-    // nut read from 0/: start from the state of the initial fields.
-    correctNut();
+    // nut read from 0/: start from the state of the initial fields (with
+    // conduction, at the T read from 0/: nothing is solved before the run)
+    correctState(false);
 }
 
 

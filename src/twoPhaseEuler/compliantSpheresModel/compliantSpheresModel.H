@@ -39,6 +39,23 @@ Description
     Each correct() logs one line of counts (cells, jammed, rcpLimited,
     rigidLimited, nuCapped, the most T-solve iterations).
 
+    With `conduction` in effects (issue 30, off by default;
+    docs/model-notes.md "Conduction"), T is no longer the local solve's: it
+    obeys the balance of fluctuation energy
+        (3/2) rhoP [ddt(alpha T) + div(alpha U T) - T (ddt(alpha) +
+        div(alpha U))] = div(kappa grad T) + s_coll u' - p_coll div(u) - Gamma
+    solved as an fvScalarMatrix in correct(), before the stresses, which
+    the core then evaluates at that T (Model::evaluateAtTemperature).
+    kappa = (M/6) rhoP phi sigma^2 f (closures/Conductivity.H, keyword
+    conductivity), written as kappa.<phase> (the name Debian's
+    JohnsonJacksonParticleTheta looks up). Conduction and dissipation are
+    implicit (Gamma/T and, where the flow expands, p_coll div(u)/T at the
+    last iterate; production explicit), so the steady state is the
+    balance's exactly; T is read from 0/Theta.<phase>, whose patches give
+    its boundary conditions (bumpyBaseTemperature, JohnsonJacksonParticleTheta,
+    zeroGradient at a free surface). A line per correct() counts the cells
+    whose T departs from the local solve's by more than 1 % (conduction-set).
+
 Usage
     constant/turbulenceProperties.particles:
     \verbatim
@@ -160,6 +177,16 @@ class compliantSpheresModel
             volScalarField gs0_;
             volScalarField nuFric_;
 
+            //- kappa, the conductivity of fluctuation energy [kg/(m s)]
+            //  (conduction on: written; off: 0, not written)
+            volScalarField kappa_;
+
+        //- conduction in effects: T from its balance (see Description)
+        bool conduction_ = false;
+
+        //- M of the conductivity closure (kappa = (M/6) rhoP phi sigma^2 f)
+        scalar conductivityCoefficient_ = 0;
+
 
     // Private Member Functions
 
@@ -174,8 +201,25 @@ class compliantSpheresModel
             const tensor& gradU
         ) const;
 
+        //- The core's state at volume fraction alpha, velocity gradient
+        //  gradU and a given T (conduction)
+        ::compliantSpheres::Result evaluateAt
+        (
+            const scalar alpha,
+            const tensor& gradU,
+            const scalar T
+        ) const;
+
+        //- Solve the balance of fluctuation energy for Theta_ (conduction
+        //  on; see Description) and set kappa_
+        void correctTemperature(const volTensorField& gradU);
+
         //- Evaluate the core in every cell and on every non-coupled
-        //  boundary face; set nut and the state fields
+        //  boundary face; set nut and the state fields (with conduction,
+        //  after solving for T when solveTemperature)
+        void correctState(const bool solveTemperature);
+
+        //- correctState(true)
         void correctNut();
 
         //- Set pPrimeFlux_ from p and alpha (pressureFlux secant) or to

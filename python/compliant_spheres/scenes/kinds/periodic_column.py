@@ -12,6 +12,7 @@ from pathlib import Path
 from typing import Any
 
 import numpy as np
+from PyFoam.Basics.DataStructures import Field
 
 from ...openfoam.foam_files import dimensions, uniform, write_field
 
@@ -91,6 +92,16 @@ def write_temperatures(case: Path, patches: ColumnPatches, fluid: str) -> None:
             uniform(GAS_TEMPERATURE),
             boundary(patches, on_walls(patches, {"type": "zeroGradient"})),
         )
+
+
+def write_granular_temperature(
+    case: Path, patches: ColumnPatches, values: list[float] | float, walls: dict[str, Any]
+) -> None:
+    """0/Theta.particles for the conduction effect: T in the cells (m²/s²) and its wall conditions."""
+    internal = uniform(values) if isinstance(values, float) else Field(values, name="List<scalar>")
+    write_field(
+        case, "Theta.particles", "scalar", dimensions(length=2, time=-2), internal, boundary(patches, walls)
+    )
 
 
 def write_pressure_and_model_fields(case: Path, patches: ColumnPatches) -> None:

@@ -13,4 +13,5 @@ KIND = SceneKind(
     exact=True,
     homogeneous_state=lambda scene: (scene.flow.phi, scene.flow.shear_rate),
     cell_size=lambda scene: scene.flow.gap / scene.mesh.cells_across,
+    conduction=True,
 )

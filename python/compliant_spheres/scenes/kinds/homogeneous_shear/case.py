@@ -12,6 +12,7 @@ from dataclasses import dataclass, replace
 from pathlib import Path
 from typing import TYPE_CHECKING
 
+from ....model import Effects
 from ....openfoam.foam_files import dimensions, nonuniform_vectors, uniform, write_dictionary, write_field
 from ...case_files import write_common
 from .. import periodic_column as column
@@ -67,6 +68,13 @@ def write_case(scene: Scene, case: Path) -> None:
     write_field(case, f"alpha.{scene.fluid.phase}", "scalar", dimensions(), uniform(1 - phi), zero_gradient)
     column.write_temperatures(case, PATCHES, scene.fluid.phase)
     column.write_pressure_and_model_fields(case, PATCHES)
+    if Effects.parse(scene.model.effects).conduction:
+        # T starts at the local state's and the walls pass no energy (zero gradient): grad T = 0,
+        # so the balance with conduction must keep the local T (issue 30's round-off check)
+        state = scene.reference().evaluate(phi, scene.flow.shear_rate)
+        column.write_granular_temperature(
+            case, PATCHES, float(state.T), column.on_walls(PATCHES, {"type": "zeroGradient"})
+        )
     write_common(with_internal_energy_gas(scene), case, gravity=(0.0, 0.0, 0.0))
 
 

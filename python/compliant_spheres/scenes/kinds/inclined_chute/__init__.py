@@ -12,4 +12,5 @@ KIND = SceneKind(
     check=compare_case,
     default_tolerance=TOLERANCE,
     cell_size=lambda scene: scene.flow.height / scene.mesh.cells_across,
+    conduction=True,
 )

@@ -21,6 +21,7 @@ velocity (and the surface velocity above the layer).
 
 from __future__ import annotations
 
+import functools
 import math
 from collections.abc import Callable
 from dataclasses import dataclass, replace
@@ -30,7 +31,7 @@ from typing import TYPE_CHECKING
 import numpy as np
 from PyFoam.Basics.DataStructures import Field
 
-from ....model import CompliantSpheres
+from ....model import CompliantSpheres, Effects
 from ....mu_i import MuI
 from ....openfoam.foam_files import dimensions, nonuniform_vectors, write_dictionary, write_field
 from ...case_files import write_common
@@ -38,6 +39,7 @@ from ...rheologies import rheology
 from .. import periodic_column as column
 from ..periodic_column import ColumnPatches
 from ..wall_slip import WALL_SLIP_ALPHA_MAX, check_base, johnson_jackson_entry, slip_velocity
+from .conduction_reference import NoSteadyFlowError, conduction_chute_profile, layer_at_rest
 from .mu_i_reference import mu_i_chute_profile
 from .reference import ChuteProfile, chute_profile
 
@@ -58,6 +60,7 @@ class ChuteFlow:
     characteristic_shear_rate: float = 100.0  # 1/s: for kappa_star in [material] only
     base: str = "noSlip"  # noSlip (bumpy base) | JohnsonJackson (flat frictional base, slip)
     specularity: float = 0.5  # JohnsonJacksonParticleSlip's specularity coefficient (base = JohnsonJackson)
+    base_restitution: float | None = None  # e_b of the bumpy base's T condition (conduction); None: ε
 
     def __post_init__(self) -> None:
         """The admissible ranges (the model's steady range of θ is checked when the case is written)."""
@@ -74,6 +77,11 @@ class ChuteFlow:
         if not self.g > 0.0:
             raise ValueError(f"flow.g = {self.g!r} is out of range; admissible: > 0")
         check_base(self.base, self.specularity)
+        if self.base_restitution is not None and not 0.0 < self.base_restitution <= 1.0:
+            raise ValueError(
+                f"flow.base_restitution = {self.base_restitution!r} is out of range; admissible: "
+                "0 < base_restitution <= 1 (1: an adiabatic base), or none for the grains' epsilon"
+            )
         if not self.characteristic_shear_rate > 0.0:
             raise ValueError(
                 f"flow.characteristic_shear_rate = {self.characteristic_shear_rate!r} is out of range; "
@@ -106,11 +114,40 @@ CHUTE_PROFILES: dict[type, Callable[..., ChuteProfile]] = {
 }
 
 
+def conducts(scene: Scene) -> bool:
+    """Whether the scene has the conduction effect (T from its balance, issue 30)."""
+    return Effects.parse(scene.model.effects).conduction
+
+
+def base_restitution(scene: Scene) -> float:
+    """e_b of the bumpy base's T condition: [flow] base_restitution, else the grains' ε."""
+    given = scene.flow.base_restitution
+    return float(given) if given is not None else float(scene.reference().epsilon)
+
+
+@functools.lru_cache(maxsize=8)
+def conduction_profile(scene: Scene, points: int = 401) -> ChuteProfile:
+    """The 1-D chute with conduction of the scene (a layer at rest below h_stop); kept for the scene,
+    since its shooting takes seconds and the case writer and the check both need it."""
+    flow, model = scene.flow, scene.rheology_model()
+    if flow.base != "noSlip":
+        raise ValueError(
+            f"flow.base = {flow.base!r} is out of range with the conduction effect; admissible: noSlip "
+            "(the 1-D chute with conduction has the bumpy base's condition only)"
+        )
+    try:
+        return conduction_chute_profile(model, flow.radians, flow.depth, flow.g, base_restitution(scene))
+    except NoSteadyFlowError:  # thinner than h_stop: the steady state is a layer at rest
+        return layer_at_rest(model, flow.radians, flow.depth, flow.g, points)
+
+
 def reference_profile(scene: Scene, points: int = 401) -> ChuteProfile:
     """The 1-D solution of the scene's rheology (the theory's model: no CFD limiters), on a frictional
-    base shifted by the base's slip u'(0)/c (wall_slip.py)."""
+    base shifted by the base's slip u'(0)/c (wall_slip.py); with conduction, conduction_reference.py's."""
     flow = scene.flow
     model = scene.rheology_model()
+    if conducts(scene):
+        return conduction_profile(scene, points)
     profile = CHUTE_PROFILES[type(model)](model, flow.radians, flow.depth, flow.g, points)
     if flow.base == "noSlip":
         return profile
@@ -157,7 +194,10 @@ def initial_state(scene: Scene, profile: ChuteProfile) -> tuple[np.ndarray, np.n
 def write_case(scene: Scene, case: Path) -> None:
     """blockMeshDict, the 0/ fields from the 1-D solution, fvOptions and the common files."""
     write_dictionary(case / "system" / "blockMeshDict", block_mesh_dict(scene))
-    alpha, u = initial_state(scene, reference_profile(scene))
+    profile = reference_profile(scene)
+    if profile.u[-1] == 0.0:  # a layer that must come to rest (below h_stop) starts from the local flow
+        profile = chute_profile(scene.rheology_model(), scene.flow.radians, scene.flow.depth, scene.flow.g)
+    alpha, u = initial_state(scene, profile)
     velocity = nonuniform_vectors([(value, 0.0, 0.0) for value in u])
     walls = {PATCHES.bottom: {"type": "noSlip"}, PATCHES.top: {"type": "slip"}}
     zero_gradient = boundary(column.on_walls(PATCHES, {"type": "zeroGradient"}))
@@ -171,9 +211,30 @@ def write_case(scene: Scene, case: Path) -> None:
         write_field(case, name, "scalar", dimensions(), field, zero_gradient)
     column.write_temperatures(case, PATCHES, scene.fluid.phase)
     column.write_pressure_and_model_fields(case, PATCHES)
+    if conducts(scene):
+        write_granular_temperature(scene, case, profile)
     write_dictionary(case / "system" / "fvOptions", fv_options(scene))
     slip = WALL_SLIP_ALPHA_MAX if scene.flow.base == "JohnsonJackson" else None
     write_common(scene, case, gravity=scene.flow.normal_gravity(), wall_slip_alpha_max=slip)
+
+
+def write_granular_temperature(scene: Scene, case: Path, profile: ChuteProfile) -> None:
+    """0/Theta.particles: T of the 1-D solution in the layer (0 in the air), the bumpy base's condition
+    (bumpyBaseTemperature, e_b) and no flux through the lid (zeroGradient; the free surface, where κ
+    vanishes with φ, passes none either)."""
+    y = cell_centres_y(scene)
+    inside = y < scene.flow.depth
+    temperature = np.where(inside, np.interp(np.minimum(y, scene.flow.depth), profile.y, profile.T), 0.0)
+    values = [float(v) for v in np.repeat(temperature, scene.mesh.cells_along)]
+    walls = {
+        PATCHES.bottom: {
+            "type": "bumpyBaseTemperature",
+            "restitution": base_restitution(scene),
+            "value": f"uniform {float(profile.T[0])!r}",
+        },
+        PATCHES.top: {"type": "zeroGradient"},
+    }
+    column.write_granular_temperature(case, PATCHES, values, walls)
 
 
 def fv_options(scene: Scene) -> dict:

@@ -76,6 +76,7 @@ class TemperatureState:
     p: np.ndarray
     s: np.ndarray
     production: np.ndarray  # s_coll u' (the elastic stresses do no work)
+    p_collisional: np.ndarray  # p_coll (its work −p_coll ∇·u is the rest of the production)
     Gamma: np.ndarray
     kappa: np.ndarray
     L: np.ndarray
@@ -147,6 +148,7 @@ def evaluate_at_temperature(
         with np.errstate(divide="ignore"):
             p_T = np.where(jammed, pressure_scale * model.phic / (tau * 2.0 * x), p_T)
     production = out.s * rate  # the collisional s, before the network's (which does no work)
+    p_collisional = out.p
     compaction = network_compaction(phi - model.phic, jammed, cl.onset, cl.constants.network_onset_width)
     out = network_stresses(model.stress, out, phi, rate, x, ratio, compaction, model.network_ratio)
     phi_share = np.where(jammed, model.phic, phi)
@@ -164,6 +166,7 @@ def evaluate_at_temperature(
         p=admissible(out.p),
         s=admissible(out.s),
         production=admissible(production),
+        p_collisional=admissible(p_collisional),
         Gamma=admissible(gamma),
         kappa=admissible(kappa),
         L=admissible(length),
@@ -427,6 +430,31 @@ def surface_temperatures(chute: _Chute, depth_sigma: float, samples: int = 17) -
     return sorted(roots)
 
 
+class NoSteadyFlowError(ValueError):
+    """The layer has no steady flowing solution (below h_stop): it comes to rest."""
+
+
+def layer_at_rest(model: CompliantSpheres, theta: float, depth: float, g: float = 9.81, points: int = 401):
+    """The steady state of a layer below h_stop: at rest (u = T = 0), its weight on the contact network,
+    φ = φc + p/((π/8) E) with p = ρp φc g cosθ (h − y) (to first order in p/E), s = p tanθ."""
+    y = np.linspace(0.0, depth, points)
+    pressure = model.material.rho_p * model.phic * g * math.cos(theta) * (depth - y)
+    modulus = model.youngs_modulus
+    phi = model.phic + (pressure / (math.pi / 8.0 * modulus) if modulus else 0.0 * y)
+    zero = np.zeros_like(y)
+    return ChuteProfile(
+        y=y,
+        phi=phi,
+        shear_rate=zero,
+        u=zero,
+        T=zero,
+        p=pressure,
+        s=pressure * math.tan(theta),
+        depth=depth,
+        theta=theta,
+    )
+
+
 def conduction_chute_profile(
     model: CompliantSpheres,
     theta: float,
@@ -449,7 +477,7 @@ def conduction_chute_profile(
     sigma = model.material.sigma
     roots = surface_temperatures(chute, depth / sigma, samples)
     if not roots:
-        raise ValueError(
+        raise NoSteadyFlowError(
             f"depth = {depth!r} m has no steady flowing solution at theta = {theta!r} "
             f"(thinner than h_stop, or deeper than the shooting follows): the layer stops"
         )

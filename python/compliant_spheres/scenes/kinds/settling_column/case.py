@@ -17,6 +17,7 @@ from typing import TYPE_CHECKING
 
 import numpy as np
 
+from ....model import Effects
 from ....openfoam.foam_files import dimensions, uniform, write_dictionary, write_field
 from ...case_files import write_common
 from .. import periodic_column as column
@@ -77,6 +78,16 @@ def write_case(scene: Scene, case: Path) -> None:
     write_field(case, f"alpha.{scene.fluid.phase}", "scalar", dimensions(), uniform(1 - phi), zero_gradient)
     column.write_temperatures(case, PATCHES, scene.fluid.phase)
     column.write_pressure_and_model_fields(case, PATCHES)
+    if Effects.parse(scene.model.effects).conduction:
+        # at rest: T = 0; the floor dissipates as a bumpy base of the grains' own ε, the lid passes nothing
+        floor = {
+            "type": "bumpyBaseTemperature",
+            "restitution": float(scene.reference().epsilon),
+            "value": uniform(0),
+        }
+        column.write_granular_temperature(
+            case, PATCHES, 0.0, {PATCHES.bottom: floor, PATCHES.top: {"type": "zeroGradient"}}
+        )
     write_common(scene, case, gravity=(0.0, -scene.flow.g, 0.0))
 
 
