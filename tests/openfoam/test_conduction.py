@@ -4,6 +4,8 @@
   round-off, collisional and jammed (the balance's steady state is the local solve's).
 - The chute on a bumpy base: started from the 1-D chute with conduction (conduction_reference.py), the
   CFD stays on it (bumpyBaseTemperature at the base, no flux at the free surface).
+- A layer below h_stop comes to rest (the local model keeps it flowing); a 2-rank chute equals the
+  serial one as closely as the local model's does; the glass column at glass's E comes to rest.
 - Bad input: conduction alone, `conductivity` without conduction or unknown, a base restitution out of
   range, Theta's file missing: FOAM FATAL (IO) ERRORs naming the keyword and its range.
 """
@@ -18,12 +20,15 @@ import numpy as np
 import pytest
 from foam_helpers import Run, run
 
+from compliant_spheres.harness.check import check_case
+from compliant_spheres.harness.hard_cases import run_hard_case
 from compliant_spheres.harness.pipeline import prepare_case, run_scene
 from compliant_spheres.openfoam.read import read_fields
-from compliant_spheres.scenes import scene_from_dict
+from compliant_spheres.scenes import load_scene, scene_from_dict
 from compliant_spheres.scenes.kinds.inclined_chute.check import compare_case
 from compliant_spheres.scenes.schema import Parallel
 
+HARD_CASES = Path(__file__).resolve().parents[1] / "hard_cases"
 SHEAR = {
     "material": {"sigma": 1e-3, "rho_p": 2500.0, "e": 0.7, "mu": 0.5},
     "flow": {"wall_velocity": 0.1, "gap": 0.01},
@@ -163,20 +168,27 @@ BELOW_H_STOP = {
     **CHUTE,
     "flow": {"theta": 24.0, "depth": 0.00125, "height": 0.0015},  # 2.5 σ
     "mesh": {"cells_across": 12, "cells_along": 1},
-    "numerics": {"delta_t": 5e-5, "end_time": 0.2, "write_interval": 0.1},
+    "numerics": {"delta_t": 1e-4, "end_time": 0.2, "write_interval": 0.1},
 }
 
 
 def test_layer_below_h_stop_comes_to_rest(tmp_path: Path, foam_env: dict) -> None:
     """A 2.5 σ layer at 24° (h_stop 4.18 σ), started from the local model's flow: with conduction it stops
-    (u below 1e-3 (g h)^½ and T below 1e-6 g h after 0.2 s); the local model keeps it flowing."""
+    (u below 1e-3 (g h)^½ and T below 1e-6 g h after 0.2 s; it stops between 0.1 and 0.15 s); the local
+    model keeps it flowing on its steady solution (0.05 s)."""
     stopping = scene_from_dict(BELOW_H_STOP)
     run_scene(stopping, tmp_path / "conduction", tolerance=1e-3)
     rest = compare_case(tmp_path / "conduction", stopping, read_fields(tmp_path / "conduction"))
     assert rest.reference.u[-1] == 0.0  # the 1-D chute with conduction: no steady flow, a layer at rest
     # (its p is issue 32's: a static bed's p at this E is not its weight yet, so φ and p are not judged)
     assert rest.deviations["u"] < 1e-3 and rest.deviations["T"] < 1e-6, rest.table()
-    local = scene_from_dict({**BELOW_H_STOP, "model": {**CHUTE["model"], "effects": "all"}})
+    local = scene_from_dict(
+        {
+            **BELOW_H_STOP,
+            "model": {**CHUTE["model"], "effects": "all"},
+            "numerics": {"delta_t": 5e-5, "end_time": 0.05, "write_interval": 0.025},
+        }
+    )
     run_scene(local, tmp_path / "local", tolerance=0.02)
     flowing = compare_case(tmp_path / "local", local, read_fields(tmp_path / "local"))
     speed = flowing.reference.u[-1]  # the local model's steady surface velocity, where conduction's started
@@ -204,3 +216,52 @@ def test_two_rank_chute_with_conduction_equals_serial(tmp_path: Path, foam_env: 
         x, y = getattr(a, name), getattr(b, name)
         assert float(np.max(np.abs(y - x)) / np.max(np.abs(x))) < 2e-8, name
     np.testing.assert_allclose(b.U, a.U, rtol=0, atol=1e-9 * float(np.max(np.abs(a.U[0]))))
+
+
+def test_glass_column_with_conduction_comes_to_rest(tmp_path: Path, foam_env: dict) -> None:
+    """The glass column (hard case, E = 63 GPa, adaptive step as in test_adaptive_time_step.py) with
+    conduction, the floor a bumpy base of the grains' ε: at rest on glass's static bed (the kind's check:
+    φ within 1e-4), the particle volume kept to 1e-7, the bed's particles still."""
+    scene = load_scene(HARD_CASES / "glass_settling_column.toml")
+    numerics = replace(scene.numerics, outer_correctors=3, max_courant=0.5, max_delta_t=1e-3, end_time=0.3)
+    scene = replace(
+        scene,
+        name="glass_column_conduction",
+        numerics=replace(numerics, write_interval=0.05),
+        model=replace(scene.model, effects="all+conduction"),
+    )
+    outcome = run_hard_case(scene, tmp_path / "glass")
+    assert outcome.end_time_reached and not outcome.problems, "\n".join(outcome.problems)
+    report = check_case(tmp_path / "glass")
+    assert report.passed, report.table()
+    assert report.max_phi_error < 1e-4 and abs(report.volume_error) < 1e-7
+    bed = outcome.fields.alpha >= 0.5 * scene.reference().phic
+    assert np.abs(outcome.fields.U[:, bed]).max() < 0.01
+    log = (tmp_path / "glass" / "log.twoPhaseEulerFoam").read_text()
+    assert (
+        "effects all+conduction" in log
+        and "bumpyBaseTemperature" in (tmp_path / "glass" / "0" / "Theta.particles").read_text()
+    )
+
+
+def test_jammed_plug_under_a_sheared_layer_with_conduction(tmp_path: Path, foam_env: dict) -> None:
+    """Hard case (3) with conduction: stable to the end; T diffuses from the sheared layer into the plug
+    (its bottom cell's T ≥ 1e6 × the local model's, which is round-off there), so the network's stress
+    c_η σ u' p_el/T^½ is no longer rate-independent and the plug creeps, the faster the nearer the layer
+    (u rising monotonically with height); the kind's check then finds no still plug (a FAIL by name)."""
+    base = load_scene(HARD_CASES / "jammed_plug_sheared_bed.toml")
+    local = run_hard_case(base, tmp_path / "local")
+    scene = replace(base, name="plug_conduction", model=replace(base.model, effects="all+conduction"))
+    outcome = run_hard_case(scene, tmp_path / "conduction")
+    # the one problem the runner reports is the check's: no still plug (nothing non-finite, no crash)
+    assert outcome.end_time_reached and len(outcome.problems) == 1, "\n".join(outcome.problems)
+    assert (
+        outcome.problems[0].startswith("differs from the reference") and "plug cells" in outcome.problems[0]
+    )
+    assert local.check.passed and local.check.plug_cells >= 3
+    fields = outcome.fields
+    assert np.all(np.isfinite(fields.T)) and fields.T[0] >= 1e6 * max(local.fields.T[0], 1e-300)
+    assert fields.T[0] > 1e-9
+    u = fields.U[0]
+    assert np.all(np.diff(u) > 0) and u[0] < 1e-3 * scene.flow.wall_velocity
+    assert not outcome.check.passed and outcome.check.plug_cells == 0

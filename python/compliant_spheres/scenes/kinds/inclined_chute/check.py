@@ -71,6 +71,12 @@ class ChuteComparison:
         return format_comparison(self) + "\n" + ("PASS" if self.passed else "FAIL")
 
 
+def column_mean(values: np.ndarray, scene: Scene) -> np.ndarray:
+    """A field's profile across the layer: the mean over the cells along the slope (blockMesh's order:
+    x fastest), which are alike in a periodic chute (one column with cells_along = 1)."""
+    return np.asarray(values).reshape(scene.mesh.cells_across, scene.mesh.cells_along).mean(axis=1)
+
+
 def _previous_time(case: Path, time: str) -> str | None:
     """The written time before `time` (None if there is none after 0)."""
     earlier = [name for name in time_folders(case) if 0 < float(name) < float(time)]
@@ -85,7 +91,7 @@ def compare_case(
     reference = reference_profile(scene)
     y = cell_centres_y(scene)
     inside = y < interior * scene.flow.depth
-    u = fields.U[0]
+    u = column_mean(fields.U[0], scene)
     ref = {
         "phi": np.interp(y, reference.y, reference.phi),
         "u": np.interp(y, reference.y, reference.u),
@@ -96,12 +102,13 @@ def compare_case(
     if scales["u"] == 0.0:  # below the stopping angle the 1-D solution is a layer at rest: the
         gravity = scene.flow.g * scene.flow.depth  # layer's own scales, (g h)^½ and g h, measure u and T
         scales["u"], scales["T"] = math.sqrt(gravity), gravity
-    cfd = {"phi": fields.alpha, "u": u, "T": fields.T, "p": fields.p}
+    cfd = {q: column_mean(v, scene) for q, v in (("phi", fields.alpha), ("T", fields.T), ("p", fields.p))}
+    cfd["u"] = u
     deviations = {q: float(np.max(np.abs(cfd[q] - ref[q])[inside]) / scales[q]) for q in reference.quantities}
     previous = _previous_time(case, fields.time)
     unsteadiness = math.nan
     if previous is not None:
-        before = read_fields(case, previous).U[0]
+        before = column_mean(read_fields(case, previous).U[0], scene)
         unsteadiness = float(np.max(np.abs(u - before)[inside]) / scales["u"])
     return ChuteComparison(
         case=case,

@@ -436,7 +436,10 @@ class NoSteadyFlowError(ValueError):
 
 def layer_at_rest(model: CompliantSpheres, theta: float, depth: float, g: float = 9.81, points: int = 401):
     """The steady state of a layer below h_stop: at rest (u = T = 0), its weight on the contact network,
-    φ = φc + p/((π/8) E) with p = ρp φc g cosθ (h − y) (to first order in p/E), s = p tanθ."""
+    φ = φc + p/((π/8) E) with p = ρp φc g cosθ (h − y) (to first order in p/E), s = p tanθ.
+
+    The check compares φ, u and T with it, not p: a static packed bed's p in the CFD is not its weight
+    yet (issue 32: the solver's δφ times (π/8) E; here 24 Pa for a weight of 13 Pa)."""
     y = np.linspace(0.0, depth, points)
     pressure = model.material.rho_p * model.phic * g * math.cos(theta) * (depth - y)
     modulus = model.youngs_modulus
@@ -452,6 +455,7 @@ def layer_at_rest(model: CompliantSpheres, theta: float, depth: float, g: float 
         s=pressure * math.tan(theta),
         depth=depth,
         theta=theta,
+        quantities=("phi", "u", "T"),
     )
 
 

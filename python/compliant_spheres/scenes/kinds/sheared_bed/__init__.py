@@ -11,4 +11,5 @@ KIND = SceneKind(
     check=check_plug,
     default_tolerance=TOLERANCE,
     cell_size=lambda scene: scene.flow.gap / scene.mesh.cells_across,
+    conduction=True,
 )

@@ -28,6 +28,7 @@ from typing import TYPE_CHECKING
 import numpy as np
 from PyFoam.Basics.DataStructures import Field
 
+from ....model import Effects
 from ....openfoam.foam_files import dimensions, nonuniform_vectors, uniform, write_dictionary, write_field
 from ...case_files import write_common
 from .. import periodic_column as column
@@ -97,6 +98,14 @@ def write_case(scene: Scene, case: Path) -> None:
     write_field(case, f"alpha.{scene.fluid.phase}", "scalar", dimensions(), _scalars(1 - phi), zero_gradient)
     column.write_temperatures(case, PATCHES, scene.fluid.phase)
     column.write_pressure_and_model_fields(case, PATCHES)
+    if Effects.parse(scene.model.effects).conduction:
+        # at rest: T = 0; both walls are bumpy walls of the grains' own ε (no slip: they only dissipate)
+        wall = {
+            "type": "bumpyBaseTemperature",
+            "restitution": float(scene.reference().epsilon),
+            "value": uniform(0),
+        }
+        column.write_granular_temperature(case, PATCHES, 0.0, column.on_walls(PATCHES, wall))
     write_common(scene, case, gravity=(0.0, -scene.flow.g, 0.0))
 
 

@@ -35,8 +35,9 @@ class PlugReport:
 
     @property
     def passed(self) -> bool:
-        """The plug stays (relatively) at rest."""
-        return self.plug_speed <= self.tolerance
+        """There is a plug and it stays (relatively) at rest (no plug cell: nothing held still, a FAIL;
+        so with conduction, whose agitation lets the plug creep: docs/hard-cases.md)."""
+        return self.plug_cells > 0 and self.plug_speed <= self.tolerance
 
     def summary(self) -> str:
         """Plug cells, plug speed and top speed in one line."""
