@@ -143,6 +143,50 @@ class Model
 
     // The state at a known T (shared by evaluate and evaluateAtTemperature)
 
+        //- Throws InputError for phi outside [0, 1), u' < 0 or not finite
+        static void checkState(const double phi, const double shearRate)
+        {
+            if (!(phi >= 0 && phi < 1))
+            {
+                throwInputError("phi", phi, "0 <= phi < 1");
+            }
+            if (!(shearRate >= 0 && shearRate <= std::numeric_limits<double>::max()))
+            {
+                throwInputError("shearRate", shearRate, "0 <= shearRate < inf [1/s]");
+            }
+        }
+
+        //- Clear result's flags and return B at phi_B = min(phi, 0.64 -
+        //  rcpGap) (docs/model-notes.md "Limiters"; 1 with correlation off)
+        double startState
+        (
+            const double phi,
+            const double shearRate,
+            Result& result
+        ) const
+        {
+            result.rcpLimited = false;
+            result.rigidLimited = false;
+            result.nuCapped = false;
+            result.iterations = 0;
+            double bracket = 1;
+            if (effects_.correlation)
+            {
+                double phiB = phi;
+                if (phi > rcpLimit_)
+                {
+                    phiB = rcpLimit_;
+                    result.rcpLimited = true;
+                }
+                bracket = closures_.correlation->bracket
+                (
+                    phiB, phic_, correlationSlope_, softeningPerShearRate_*shearRate,
+                    closures_.constants
+                );
+            }
+            return bracket;
+        }
+
         //- L, s/p, regime, stresses, f, pPrime, nu, Gamma at (phi, u') and
         //  x = T^(1/2), r = sigma u'/x, L/sigma; result.T is set. The
         //  collisional stresses (before the network's, which do no work)
@@ -384,14 +428,7 @@ public:
         //  inadmissible and NaN outputs unless limiters.limitRigid.
         Result evaluate(double phi, double shearRate, double divU = 0) const
         {
-            if (!(phi >= 0 && phi < 1))
-            {
-                throwInputError("phi", phi, "0 <= phi < 1");
-            }
-            if (!(shearRate >= 0 && shearRate <= std::numeric_limits<double>::max()))
-            {
-                throwInputError("shearRate", shearRate, "0 <= shearRate < inf [1/s]");
-            }
+            checkState(phi, shearRate);
             if (!(std::fabs(divU) <= std::numeric_limits<double>::max()))
             {
                 throwInputError("divU", divU, "finite [1/s]");
@@ -405,27 +442,7 @@ public:
             }
 
             Result result;
-            result.rcpLimited = false;
-            result.rigidLimited = false;
-            result.nuCapped = false;
-            result.iterations = 0;
-
-            // B at phi_B = min(phi, 0.64 - rcpGap) (docs/model-notes.md "Limiters")
-            double bracket = 1;
-            if (effects_.correlation)
-            {
-                double phiB = phi;
-                if (phi > rcpLimit_)
-                {
-                    phiB = rcpLimit_;
-                    result.rcpLimited = true;
-                }
-                bracket = closures_.correlation->bracket
-                (
-                    phiB, phic_, correlationSlope_, softeningPerShearRate_*shearRate,
-                    closures_.constants
-                );
-            }
+            const double bracket = startState(phi, shearRate, result);
 
             // T (MODEL.md "The local T solve")
             const double sigma = material_.sigma;
@@ -496,14 +513,7 @@ public:
             Stresses* working = nullptr
         ) const
         {
-            if (!(phi >= 0 && phi < 1))
-            {
-                throwInputError("phi", phi, "0 <= phi < 1");
-            }
-            if (!(shearRate >= 0 && shearRate <= std::numeric_limits<double>::max()))
-            {
-                throwInputError("shearRate", shearRate, "0 <= shearRate < inf [1/s]");
-            }
+            checkState(phi, shearRate);
             if (!(T >= 0 && T <= std::numeric_limits<double>::max()))
             {
                 throwInputError("T", T, "0 <= T < inf [m^2/s^2]");
@@ -514,25 +524,7 @@ public:
             }
 
             Result result;
-            result.rcpLimited = false;
-            result.rigidLimited = false;
-            result.nuCapped = false;
-            result.iterations = 0;
-            double bracket = 1;
-            if (effects_.correlation)
-            {
-                double phiB = phi;
-                if (phi > rcpLimit_)
-                {
-                    phiB = rcpLimit_;
-                    result.rcpLimited = true;
-                }
-                bracket = closures_.correlation->bracket
-                (
-                    phiB, phic_, correlationSlope_, softeningPerShearRate_*shearRate,
-                    closures_.constants
-                );
-            }
+            const double bracket = startState(phi, shearRate, result);
             const double x = std::sqrt(T);
             const double sigmaShearRate = material_.sigma*shearRate;
             const double fluctuationRatio =

@@ -42,7 +42,7 @@ int main()
         double phi, rate, T;
         while (std::cin >> phi >> rate >> T)
         {
-            Stresses working;
+            Stresses working{0, 0, 0, 0, 0};
             const Result r = model.evaluateAtTemperature(phi, rate, T, &working);
             const bool jammed = r.regime == Regime::jammed;
             const double kappa = conductivity

@@ -23,7 +23,7 @@ from foam_helpers import Run, run
 from compliant_spheres.harness.check import check_case
 from compliant_spheres.harness.hard_cases import run_hard_case
 from compliant_spheres.harness.pipeline import prepare_case, run_scene
-from compliant_spheres.openfoam.read import read_fields
+from compliant_spheres.openfoam.read import read_fields, time_folders
 from compliant_spheres.scenes import load_scene, scene_from_dict
 from compliant_spheres.scenes.kinds.inclined_chute.check import compare_case
 from compliant_spheres.scenes.schema import Parallel
@@ -203,11 +203,15 @@ def test_two_rank_chute_with_conduction_equals_serial(tmp_path: Path, foam_env: 
     within 1e-9 of the surface speed. The ranks' linear solvers round differently: the local model's
     chute differs by as much (2026-12-24: α 1.9e-10, T 1.9e-8, p 1.1e-9; with conduction 1.6e-10,
     5.1e-9, 2.2e-9), more than homogeneous shear's 1e-10, where every cell is alike."""
-    serial = scene_from_dict({**CHUTE, "numerics": {"delta_t": 5e-5, "end_time": 5e-4}})
+    serial = scene_from_dict(
+        {**CHUTE, "numerics": {"delta_t": 5e-5, "end_time": 5e-4, "write_interval": 2.5e-4}}
+    )
     parallel = replace(serial, parallel=Parallel(ranks=2))
     run_scene(serial, tmp_path / "serial")
     run_scene(parallel, tmp_path / "parallel")
     assert (tmp_path / "parallel" / "processor1").is_dir()
+    # every written time is reconstructed, not only the latest
+    assert time_folders(tmp_path / "parallel") == time_folders(tmp_path / "serial") == ["0.00025", "0.0005"]
     a, b = read_fields(tmp_path / "serial"), read_fields(tmp_path / "parallel")
     assert a.time == b.time
     layer = a.alpha > 0.1

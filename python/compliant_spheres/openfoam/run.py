@@ -144,7 +144,9 @@ def run_case(
                 ["mpirun", "--allow-run-as-root", "--oversubscribe", "-np", str(ranks), SOLVER, "-parallel"],
                 end_time,
             ),
-            ("reconstructPar", ["reconstructPar", "-latestTime"], None),
+            # every written time not yet reconstructed (a resumed run keeps those it has): the history
+            # a user plots and a check reads, not only the latest (issue 34)
+            ("reconstructPar", ["reconstructPar", "-newTimes"], None),
         ]
     else:
         steps.append((SOLVER, [SOLVER], end_time))

@@ -104,16 +104,15 @@ void Foam::bumpyBaseTemperatureFvPatchScalarField::updateCoeffs()
     // The phase's fields at this patch (the compliantSpheres model's kappa
     // and pParticle; U, alpha and nut of the phase)
     const word group(internalField().group());
-    const fvPatchScalarField& kappa =
-        patch().lookupPatchField<volScalarField, scalar>
+    const auto phaseField = [&](const char* name) -> const fvPatchScalarField&
+    {
+        return patch().lookupPatchField<volScalarField, scalar>
         (
-            IOobject::groupName("kappa", group)
+            IOobject::groupName(name, group)
         );
-    const fvPatchScalarField& p =
-        patch().lookupPatchField<volScalarField, scalar>
-        (
-            IOobject::groupName("pParticle", group)
-        );
+    };
+    const fvPatchScalarField& kappa = phaseField("kappa");
+    const fvPatchScalarField& p = phaseField("pParticle");
     const fvPatchVectorField& U =
         patch().lookupPatchField<volVectorField, vector>
         (
@@ -124,21 +123,9 @@ void Foam::bumpyBaseTemperatureFvPatchScalarField::updateCoeffs()
     scalarField slipWork(patch().size(), Zero);
     if (!U.fixesValue())
     {
-        const fvPatchScalarField& alpha =
-            patch().lookupPatchField<volScalarField, scalar>
-            (
-                IOobject::groupName("alpha", group)
-            );
-        const fvPatchScalarField& nut =
-            patch().lookupPatchField<volScalarField, scalar>
-            (
-                IOobject::groupName("nut", group)
-            );
-        const fvPatchScalarField& rho =
-            patch().lookupPatchField<volScalarField, scalar>
-            (
-                IOobject::groupName("thermo:rho", group)
-            );
+        const fvPatchScalarField& alpha = phaseField("alpha");
+        const fvPatchScalarField& nut = phaseField("nut");
+        const fvPatchScalarField& rho = phaseField("thermo:rho");
         const vectorField n(patch().nf());
         const vectorField slip(U - n*(n & U));
         const vectorField shear(U.snGrad());

@@ -315,7 +315,7 @@ void Foam::RASModels::compliantSpheresModel::correctTemperature
                 max(Theta_[celli], temperatureFloor*localTemperature[celli]),
                 smallTemperature
             );
-            ::compliantSpheres::Stresses working;
+            ::compliantSpheres::Stresses working{0, 0, 0, 0, 0};  // 0 if inadmissible
             const ::compliantSpheres::Result state =
                 model_->evaluateAtTemperature(phi, shearRate, T, &working);
             const scalar work = working.s*shearRate - working.p*divU;
@@ -369,16 +369,24 @@ void Foam::RASModels::compliantSpheresModel::correctTemperature
     }
     kappa_.correctBoundaryConditions();
 
-    // Where the phase is absent every term vanishes with alpha: a weight
-    // of residualAlpha relaxes T there to the local T (negligible where
-    // alpha >> residualAlpha), so that the matrix stays regular
+    // Where the phase is absent every term vanishes with alpha: where alpha
+    // is below residualAlpha a weight (3/2) rhoP (residualAlpha - alpha)/dt
+    // holds T at its last value, so that the matrix stays regular (its
+    // diagonal at least that of alpha = residualAlpha). It acts in those
+    // cells only: relaxing the air's cells to their local T (a phantom
+    // particle velocity's shear) fed energy into a free surface and kept a
+    // layer below h_stop flowing, the more the smaller the step
     volScalarField::Internal residual
     (
         internalField("conductionResidual", dimDensity/dimTime)
     );
-    residual.field() =
-        1.5*material.rhoP*phase_.residualAlpha().value()
-       /mesh.time().deltaTValue();
+    const scalar residualAlpha = phase_.residualAlpha().value();
+    forAll(residual, celli)
+    {
+        residual[celli] =
+            1.5*material.rhoP*max(residualAlpha - alpha[celli], scalar(0))
+           /mesh.time().deltaTValue();
+    }
 
     fvScalarMatrix temperatureEqn
     (
@@ -392,7 +400,7 @@ void Foam::RASModels::compliantSpheresModel::correctTemperature
      ==
         production
       - fvm::Sp(sink + residual, Theta_)
-      + residual*localTemperature
+      + residual*Theta_.oldTime()()
     );
     temperatureEqn.relax();
     temperatureEqn.solve();
