@@ -21,6 +21,7 @@ from compliant_spheres.model.planner import (
     plan_from_table,
 )
 from compliant_spheres.scenes.kinds.inclined_chute import conduction_reference as cr
+from compliant_spheres.scenes.registry import SCENE_KINDS
 
 pytestmark = pytest.mark.unit
 
@@ -161,7 +162,8 @@ def test_plan_command_reports_conduction(tmp_path: Path, project_root: Path) -> 
     done = subprocess.run([*COMMAND, "plan", str(scene)], capture_output=True, text=True)
     assert done.returncode == 2 and "Traceback" not in done.stderr
     assert "+conduction' is out of range for scene kind 'fluidisedBed'" in done.stderr
-    kinds = "homogeneousShear, settlingColumn, inclinedChute"
+    kinds = ", ".join(kind.name for kind in SCENE_KINDS.values() if kind.conduction)
+    assert kinds == "homogeneousShear, settlingColumn, shearedBed, inclinedChute"
     assert f"a kind that writes T's boundary conditions: {kinds}" in done.stderr
     original = project_root / "tutorials" / "fluidisedBed" / "scene.toml"
     done = subprocess.run([*COMMAND, "plan", str(original), "--json"], capture_output=True, text=True)
