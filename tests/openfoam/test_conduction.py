@@ -12,6 +12,7 @@
 
 from __future__ import annotations
 
+import math
 import re
 from dataclasses import replace
 from pathlib import Path
@@ -19,10 +20,12 @@ from pathlib import Path
 import numpy as np
 import pytest
 from foam_helpers import Run, run
+from PyFoam.RunDictionary.ParsedParameterFile import ParsedParameterFile
 
 from compliant_spheres.harness.check import check_case
 from compliant_spheres.harness.hard_cases import run_hard_case
 from compliant_spheres.harness.pipeline import prepare_case, run_scene
+from compliant_spheres.model.radial_distribution import radial_distribution
 from compliant_spheres.openfoam.read import read_fields, time_folders
 from compliant_spheres.scenes import load_scene, scene_from_dict
 from compliant_spheres.scenes.kinds.inclined_chute.check import compare_case
@@ -269,3 +272,67 @@ def test_jammed_plug_under_a_sheared_layer_with_conduction(tmp_path: Path, foam_
     u = fields.U[0]
     assert np.all(np.diff(u) > 0) and u[0] < 1e-3 * scene.flow.wall_velocity
     assert not outcome.check.passed and outcome.check.plug_cells == 0
+
+
+def test_johnson_jackson_theta_runs_as_the_flat_frictional_wall(tmp_path: Path, foam_env: dict) -> None:
+    """Debian's JohnsonJacksonParticleTheta (the flat frictional wall) runs with the model's conduction:
+    it reads our kappa, gs0 and alphaMax. Its face value is its mixed condition's at our fields,
+    f refValue + (1 − f) T_P, refValue = (2/3) k |u_w|²/(1 − e_w²), f = c/(c + δ),
+    c = π α g0 (1 − e_w²) (3 T_P)^½/(4 κ alphaMax) (Johnson & Jackson 1987), to round-off."""
+    specularity, restitution, alpha_max = 0.05, 0.9, 0.65
+    raw = {
+        "scene": {"name": "flat", "kind": "homogeneousShear"},
+        "material": {"sigma": 1e-3, "rho_p": 2500.0, "e": 0.7, "mu": 0.5},
+        "model": {"effects": "pairDistribution+friction+correlation+conduction"},  # rigid, collisional
+        "flow": {"phi": 0.5, "wall_velocity": 0.1, "gap": 0.01},
+        "mesh": {"cells_across": 20, "cells_along": 1},
+        "numerics": {"delta_t": 1e-4, "end_time": 5e-4},
+    }
+    scene = scene_from_dict(raw)
+    case = prepare_case(scene, tmp_path / "case")
+    velocity = ParsedParameterFile(str(case / "0" / "U.particles"))
+    velocity["boundaryField"]["bottom"] = {
+        "type": "JohnsonJacksonParticleSlip",
+        "specularityCoefficient": specularity,
+        "value": "uniform (0 0 0)",
+    }
+    velocity.writeFile()
+    theta = ParsedParameterFile(str(case / "0" / "Theta.particles"))
+    theta["boundaryField"]["bottom"] = {
+        "type": "JohnsonJacksonParticleTheta",
+        "restitutionCoefficient": restitution,
+        "specularityCoefficient": specularity,
+        "value": theta["internalField"],
+    }
+    theta.writeFile()
+    turbulence = ParsedParameterFile(str(case / "constant" / "turbulenceProperties.particles"))
+    turbulence["RAS"]["kineticTheoryCoeffs"] = {"alphaMax": alpha_max}
+    turbulence.writeFile()
+    done = solve(case, foam_env)
+    assert done.returncode == 0, done.output[-3000:]
+    fields = read_fields(case)
+    folder = case / fields.time
+    wall = ParsedParameterFile(str(folder / "Theta.particles"))["boundaryField"]["bottom"]
+    assert wall["type"] == "JohnsonJacksonParticleTheta"
+    face = float(str(wall["value"]).replace("uniform", "").strip())
+    u_wall = ParsedParameterFile(str(folder / "U.particles"))["boundaryField"]["bottom"]["value"]
+    slip = float(str(u_wall).replace("uniform", "").strip().strip("()").split()[0])
+    kappa_wall = ParsedParameterFile(str(folder / "kappa.particles"))["boundaryField"]["bottom"]["value"]
+    kappa = float(str(kappa_wall).replace("uniform", "").strip())
+    model = scene.reference()
+    phi = float(fields.alpha[0])
+    g0 = float(radial_distribution(phi, model.phic, model.closures.radial, model.radial_constants))
+    t_cell = fields.T[0]
+    c = (
+        math.pi
+        * fields.alpha[0]
+        * g0
+        * (1 - restitution**2)
+        * math.sqrt(3 * t_cell)
+        / (4 * kappa * alpha_max)
+    )
+    delta = 2 * scene.mesh.cells_across / scene.flow.gap
+    fraction = c / (c + delta)
+    reference = (2 / 3) * specularity * slip**2 / (1 - restitution**2)
+    assert face == pytest.approx(fraction * reference + (1 - fraction) * t_cell, rel=1e-6)
+    assert kappa > 0 and 0 < fraction < 1
