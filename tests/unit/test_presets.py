@@ -45,6 +45,7 @@ from compliant_spheres.model.network_stress_ratio import network_stress_ratio
 from compliant_spheres.model.radial_distribution import RADIAL_DISTRIBUTIONS, radial_distribution
 from compliant_spheres.scenes import scene_from_dict
 from compliant_spheres.scenes.case_files import model_coefficients
+from compliant_spheres.scenes.kinds.inclined_chute.case import reference_profile
 from compliant_spheres.scenes.kinds.inclined_chute.reference import stress_ratio
 from compliant_spheres.table import evaluate_table
 
@@ -398,11 +399,15 @@ def test_cli_and_csv_select_the_preset(tmp_path: Path) -> None:
     assert done.returncode == 2 and "preset = 'fitted' is out of range" in done.stderr
 
 
-def test_chute_refuses_a_rate_dependent_network_ratio(project_root: Path) -> None:
-    """inclinedChute's 1-D solution needs s/p(φ) alone: network `exponential` is refused by name."""
+def test_chute_takes_a_rate_dependent_network_ratio(project_root: Path) -> None:
+    """inclinedChute accepts the calibrated preset (issue 30): its 1-D solution solves (φ, u') per height
+    (rate_dependent_chute_profile); s/p(φ) alone, which the default path uses, still refuses it by name."""
     raw = tomllib.loads((project_root / "tutorials" / "inclinedChute" / "scene.toml").read_text())
     raw.setdefault("model", {})["closures"] = "calibrated"
     with pytest.raises(ValueError, match=r"model.network = 'exponential' is out of range for inclinedChute"):
         stress_ratio(scene_from_dict(raw).reference(), 0.5)
+    profile = reference_profile(scene_from_dict(raw))
+    loaded = profile.p > 0
+    assert np.allclose(profile.s[loaded] / profile.p[loaded], 0.5, rtol=1e-9)
     raw["model"]["network"] = "kinetic"
     assert 0.3 < float(stress_ratio(scene_from_dict(raw).reference(), 0.5)) < 0.7

@@ -56,7 +56,7 @@ from ....model.stresses import (
     jammed_stresses,
     network_stresses,
 )
-from .reference import ChuteProfile, stress_ratio
+from .reference import ChuteProfile
 
 WALL_DISSIPATION = math.sqrt(2.0 / math.pi)  # D = (2/π)^½ (1 − e_b) p T^½ (Jenkins 1992)
 SURFACE_PHI = 1e-4  # φ where the shooting starts, on the surface's asymptote φ ∝ z
@@ -179,10 +179,10 @@ def evaluate_at_temperature(
 
 def check_angle(model: CompliantSpheres, theta: float) -> float:
     """r = σu'/T^½ = tanθ/c_η of a steady layer at θ (radians), or the ValueError naming θ's range."""
-    low, high = (
-        float(stress_ratio(model, 0.64 - 2.0 * model.limiters.rcp_gap)),
-        float(stress_ratio(model, 0.49)),
-    )
+    densest = 0.64 - 2.0 * model.limiters.rcp_gap
+    if model.network_ratio is not None:  # the network's own μ_el above φc: the range ends below φc
+        densest = min(densest, model.phic * (1.0 - 1e-12))
+    low, high = (float(model.evaluate(phi, 1.0).ratio) for phi in (densest, 0.49))
     if not (isinstance(theta, int | float) and math.isfinite(theta) and low < math.tan(theta) < high):
         raise out_of_range(
             "theta",
@@ -214,8 +214,14 @@ def _check_inputs(model: CompliantSpheres, depth: float | None, g: float, base_r
         raise out_of_range("depth", depth, "> 0 (m)")
     if not (math.isfinite(g) and g > 0.0):
         raise out_of_range("g", g, "> 0 (m/s^2)")
-    if model.network_ratio is not None:
-        raise out_of_range("model.network", model.closures.network, "kinetic (s/p independent of u')")
+    # A trajectory ends where φ reaches φc, so the network's own ratio μ_el (which makes s/p depend on
+    # u' above φc) never enters with the sharp onset: below φc s/p = c_η σu'/T^½ in every closure set
+    if model.network_ratio is not None and model.closures.onset != "sharp":
+        raise out_of_range(
+            "model.network",
+            model.closures.network,
+            "kinetic, or any network with the sharp onset (a smooth onset puts μ_el p_el below φc)",
+        )
     e_b = model.epsilon if base_restitution is None else base_restitution
     if not (math.isfinite(e_b) and -1.0 < e_b <= 1.0):
         raise out_of_range("base_restitution", base_restitution, "-1 < base_restitution <= 1")

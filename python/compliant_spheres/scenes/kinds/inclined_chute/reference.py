@@ -98,10 +98,77 @@ def shear_rate_for_pressure(model: CompliantSpheres, phi: float, pressure: np.nd
     return np.where(pressure > floor, rate, 0.0)
 
 
+def _shear_rates(
+    model: CompliantSpheres, phi: np.ndarray, pressure: np.ndarray, steps: int = 64
+) -> np.ndarray:
+    """u' with p(φ, u') = pressure per entry, φ per entry below φc (bisection in log u'; 0 where p = 0)."""
+    lo, hi = np.full(pressure.shape, -12.0), np.full(pressure.shape, 8.0)
+    for _ in range(steps):
+        mid = 0.5 * (lo + hi)
+        above = model.evaluate(phi, 10.0**mid).p > pressure
+        hi, lo = np.where(above, mid, hi), np.where(above, lo, mid)
+    return np.where(pressure > 0.0, 10.0 ** (0.5 * (lo + hi)), 0.0)
+
+
+def rate_dependent_chute_profile(
+    model: CompliantSpheres, theta: float, depth: float, g: float = 9.81, points: int = 401
+) -> ChuteProfile:
+    """The 1-D solution for closures whose s/p depends on u' as well as φ (the network's own μ_el, with
+    the sharp onset: the layer stays below φc, where its ratio is c_η σu'/T^½ with B softened by τc u').
+    At each height (φ, u') solve s/p = tanθ and p = ρp g cosθ ∫_y^h φ dy; the weight's φ by fixed point."""
+    if model.closures.onset != "sharp":
+        raise ValueError(
+            f"model.onset = {model.closures.onset!r} is out of range for inclinedChute with model.network = "
+            f"{model.closures.network!r}; admissible: sharp (a smooth onset puts μ_el p_el below φc)"
+        )
+    slope, rho_p = math.tan(theta), model.material.rho_p
+    y = np.linspace(0.0, depth, points)
+    top = model.phic * (1.0 - 1e-12)
+    low, high = (float(model.evaluate(f, 1.0).ratio) for f in (top, PHI_DILUTE))
+    if not low < slope < high:
+        lowest, highest = math.degrees(math.atan(low)), math.degrees(math.atan(high))
+        raise ValueError(
+            f"flow.theta = {math.degrees(theta)!r} is out of range; admissible: {lowest:.4g} < theta < "
+            f"{highest:.4g} degrees (s/p of the model between phi = phic and 0.49)"
+        )
+    phi = np.full(points, 0.5 * (PHI_DILUTE + top))
+    for _ in range(8):
+        weight = rho_p * g * math.cos(theta) * phi
+        above = np.concatenate(
+            [np.cumsum((0.5 * (weight[1:] + weight[:-1]) * np.diff(y))[::-1])[::-1], [0.0]]
+        )
+        lo, hi = np.full(points, PHI_DILUTE), np.full(points, top)
+        for _ in range(52):
+            mid = 0.5 * (lo + hi)
+            ratio = model.evaluate(mid, _shear_rates(model, mid, above)).ratio
+            lo, hi = np.where(ratio > slope, mid, lo), np.where(ratio > slope, hi, mid)
+        new = 0.5 * (lo + hi)
+        change, phi = float(np.max(np.abs(new - phi))), new
+        if change < 1e-14:
+            break
+    rate = _shear_rates(model, phi, above)
+    u = np.concatenate([[0.0], np.cumsum(0.5 * (rate[1:] + rate[:-1]) * np.diff(y))])
+    state = model.evaluate(phi, rate)
+    return ChuteProfile(
+        y=y,
+        phi=phi,
+        shear_rate=rate,
+        u=u,
+        T=np.asarray(state.T),
+        p=np.asarray(state.p),
+        s=np.asarray(state.s),
+        depth=depth,
+        theta=theta,
+    )
+
+
 def chute_profile(
     model: CompliantSpheres, theta: float, depth: float, g: float = 9.81, points: int = 401
 ) -> ChuteProfile:
-    """The 1-D solution on `points` heights from the base to the free surface (θ in radians)."""
+    """The 1-D solution on `points` heights from the base to the free surface (θ in radians); closures
+    whose s/p depends on u' too (the calibrated preset's network) take rate_dependent_chute_profile."""
+    if model.network_ratio is not None:
+        return rate_dependent_chute_profile(model, theta, depth, g, points)
     rho_p = model.material.rho_p
     phi = steady_volume_fraction(model, theta)
     y = np.linspace(0.0, depth, points)
