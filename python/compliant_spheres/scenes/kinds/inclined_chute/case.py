@@ -125,10 +125,20 @@ def base_restitution(scene: Scene) -> float:
     return float(given) if given is not None else float(scene.reference().epsilon)
 
 
-@functools.lru_cache(maxsize=8)
 def conduction_profile(scene: Scene, points: int = 401) -> ChuteProfile:
-    """The 1-D chute with conduction of the scene (a layer at rest below h_stop); kept for the scene,
-    since its shooting takes seconds and the case writer and the check both need it."""
+    """The 1-D chute with conduction of the scene (a layer at rest below h_stop). Its shooting takes
+    seconds and the case writer and the check both need it: kept per physics (grains, model, flow),
+    whatever the scene's name, mesh, numerics or ranks."""
+    from ...schema import Mesh, Numerics, Parallel  # the defaults: only the physics keys the cache
+
+    return _conduction_profile(
+        replace(scene, name="-", mesh=Mesh(), numerics=Numerics(), parallel=Parallel()), points
+    )
+
+
+@functools.lru_cache(maxsize=8)
+def _conduction_profile(scene: Scene, points: int) -> ChuteProfile:
+    """conduction_profile of a scene reduced to its physics."""
     flow, model = scene.flow, scene.rheology_model()
     if flow.base != "noSlip":
         raise ValueError(
