@@ -130,8 +130,13 @@ def run(stops: dict[float, float]) -> None:
 
 
 def measured(case: Case) -> tuple[bool, float]:
-    """(stopped, depth-averaged u of the layer's cells) of a finished case."""
-    scene, folder = scene_of(case), HERE / "cases" / case.name
+    """(stopped, depth-averaged u of the layer's cells) of a finished case under cases/."""
+    return measured_in(HERE / "cases" / case.name, case)
+
+
+def measured_in(folder: Path, case: Case) -> tuple[bool, float]:
+    """(stopped, depth-averaged u of the layer's cells) of the case run in folder."""
+    scene = scene_of(case)
     fields = read_fields(folder)
     layer = fields.alpha > 0.1
     u = fields.U[0][layer]
