@@ -146,7 +146,13 @@ def rate_dependent_chute_profile(
         change, phi = float(np.max(np.abs(new - phi))), new
         if change < 1e-14:
             break
-    rate = _shear_rates(model, phi, above)
+    return _profile(model, theta, depth, y, phi, _shear_rates(model, phi, above))
+
+
+def _profile(
+    model: CompliantSpheres, theta: float, depth: float, y: np.ndarray, phi: np.ndarray, rate: np.ndarray
+) -> ChuteProfile:
+    """The ChuteProfile of φ(y) and u'(y): u from the base (no slip), T, p, s the model's there."""
     u = np.concatenate([[0.0], np.cumsum(0.5 * (rate[1:] + rate[:-1]) * np.diff(y))])
     state = model.evaluate(phi, rate)
     return ChuteProfile(
@@ -174,16 +180,4 @@ def chute_profile(
     y = np.linspace(0.0, depth, points)
     pressure = rho_p * phi * g * math.cos(theta) * (depth - y)
     rate = shear_rate_for_pressure(model, phi, pressure)
-    u = np.concatenate([[0.0], np.cumsum(0.5 * (rate[1:] + rate[:-1]) * np.diff(y))])
-    state = model.evaluate(phi, rate)
-    return ChuteProfile(
-        y=y,
-        phi=np.full_like(y, phi),
-        shear_rate=rate,
-        u=u,
-        T=np.asarray(state.T),
-        p=np.asarray(state.p),
-        s=np.asarray(state.s),
-        depth=depth,
-        theta=theta,
-    )
+    return _profile(model, theta, depth, y, np.full_like(y, phi), rate)
