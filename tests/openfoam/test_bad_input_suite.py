@@ -316,7 +316,9 @@ def test_interrupted_run_keeps_its_results_and_resumes(
     _, stderr = process.communicate(timeout=60)
     assert process.returncode == 130, stderr
     assert "add --resume" in stderr
-    fields_of_zero = {f.name for f in (case / "0").iterdir()}
+    # complete: the fields of 0/ and those the model writes (T, p: not in 0/; an interrupt during a write
+    # can leave a folder with 0/'s fields but not yet Theta, whose T then reads as NaN)
+    fields_of_zero = {f.name for f in (case / "0").iterdir()} | {"Theta.particles", "pParticle.particles"}
     before = {name: files for name, files in _times(case).items() if fields_of_zero <= set(files)}
     latest = max(before, key=float)  # the latest complete folder (a later one may be half written)
     assert 3 <= len(before) and float(latest) < 0.05, before
