@@ -83,6 +83,22 @@ Foam::tmp<Foam::volScalarField> temperatureField
     );
 }
 
+//- The flow's inputs to the core from the velocity gradient (MODEL.md
+//  "Symbols and inputs"): u' = sqrt(2 D':D') and div u = tr(D), D = symm(grad U)
+struct Kinematics
+{
+    Foam::scalar shearRate;
+    Foam::scalar divU;
+
+    explicit Kinematics(const Foam::tensor& gradU)
+    {
+        const Foam::symmTensor D(Foam::symm(gradU));
+        const Foam::symmTensor deviatoricD(Foam::dev(D));
+        shearRate = std::sqrt(2*(deviatoricD && deviatoricD));
+        divU = Foam::tr(D);
+    }
+};
+
 } // End anonymous namespace
 
 
@@ -162,12 +178,8 @@ Foam::RASModels::compliantSpheresModel::evaluate
     const tensor& gradU
 ) const
 {
-    // MODEL.md "Symbols and inputs": u' = sqrt(2 D':D'), D = symm(grad U)
-    const symmTensor D(symm(gradU));
-    const symmTensor deviatoricD(dev(D));
-    const scalar shearRate = std::sqrt(2*(deviatoricD && deviatoricD));
-    const scalar divU = tr(D);
-    return model_->evaluate(modelVolumeFraction(alpha), shearRate, divU);
+    const Kinematics flow(gradU);
+    return model_->evaluate(modelVolumeFraction(alpha), flow.shearRate, flow.divU);
 }
 
 
@@ -179,11 +191,9 @@ Foam::RASModels::compliantSpheresModel::evaluateAt
     const scalar T
 ) const
 {
-    const symmTensor deviatoricD(dev(symm(gradU)));
-    const scalar shearRate = std::sqrt(2*(deviatoricD && deviatoricD));
     return model_->evaluateAtTemperature
     (
-        modelVolumeFraction(alpha), shearRate, max(T, scalar(0))
+        modelVolumeFraction(alpha), Kinematics(gradU).shearRate, max(T, scalar(0))
     );
 }
 
@@ -300,10 +310,9 @@ void Foam::RASModels::compliantSpheresModel::correctTemperature
         scalarField& kappa = kappa_.primitiveFieldRef();
         forAll(alpha, celli)
         {
-            const symmTensor D(symm(gradU[celli]));
-            const symmTensor deviatoricD(dev(D));
-            const scalar shearRate = std::sqrt(2*(deviatoricD && deviatoricD));
-            const scalar divU = tr(D);
+            const Kinematics flow(gradU[celli]);
+            const scalar shearRate = flow.shearRate;
+            const scalar divU = flow.divU;
             const scalar phi = modelVolumeFraction(alpha[celli]);
 
             const ::compliantSpheres::Result local =
