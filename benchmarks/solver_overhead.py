@@ -2,17 +2,18 @@
 """Model overhead in the solver: time per twoPhaseEulerFoam step, compliantSpheres vs Debian's kineticTheory.
 
 The same case — Debian's fluidisedBed example (30 x 200 = 6000 cells, Δt = 2e-4 s), prepared by
-compliant_spheres.scenes.kinds.fluidised_bed — runs with Debian's own `kineticTheory`
-(`equilibrium on`) and with `compliantSpheres` (the full model, the full model with the
-`calibrated` closures of issue 17, and each effects subset), alternately (stock, full,
-calibrated, subsets, stock, full, … for `--repeats` rounds) so that a change of
-machine load hits every variant alike. Reported per variant: the median over the rounds of
-the solver's own CPU time per step (ExecutionTime, first `--skip` steps excluded), of the
-solver's wall time, of the p_rgh GAMG iterations per step (the physics changes the pressure
-solve: a model that makes the pressure solve harder costs time that is not its own), and the
-ratios to the stock model. Targets: compliantSpheres full model <= 1.05 x stock (issue 6); the
-calibrated closures' cost per step is printed as a ratio to the full model's (issue 17 sets its
-target, 1.1 x, per state in the C++ core: benchmarks/core_throughput.sh).
+compliant_spheres.scenes.kinds.fluidised_bed — runs with Debian's own `kineticTheory` (`equilibrium
+on`) and with `compliantSpheres` (the full model, the full model with the `calibrated` closures of
+issue 17, with the `calibratedOnset` preset of issue 33, and each effects subset), alternately
+(stock, full, calibrated, calibratedOnset, subsets, stock, full, … for `--repeats` rounds) so that a
+change of machine load hits every variant alike. Reported per variant: the median over the rounds of
+the solver's own CPU time per step (ExecutionTime, first `--skip` steps excluded), of the solver's
+wall time, of the p_rgh GAMG iterations per step (the physics changes the pressure solve: a model
+that makes the pressure solve harder costs time that is not its own), and the ratios to the stock
+model. Targets: compliantSpheres full model <= 1.05 x stock (issue 6); the presets' cost per step is
+printed as a ratio to the full model's (issue 17 sets the calibrated closures' target, 1.1 x, per
+state in the C++ core: benchmarks/core_throughput.sh; issue 33 sets calibratedOnset's, 1.02 x per
+step).
 
 Usage: nice -n 10 .venv/bin/python benchmarks/solver_overhead.py [--steps 60] [--repeats 3] [--out DIR]
 """
@@ -38,6 +39,7 @@ TARGET = 1.05
 
 
 FULL, CALIBRATED = "compliantSpheres all", "compliantSpheres calibrated"
+CALIBRATED_ONSET = "compliantSpheres calibratedOnset"
 
 
 def variants(subsets: bool) -> dict[str, tuple[str, str, dict[str, str]]]:
@@ -46,6 +48,7 @@ def variants(subsets: bool) -> dict[str, tuple[str, str, dict[str, str]]]:
         STOCK: (STOCK, "all", {}),
         FULL: ("compliantSpheres", "all", {}),
         CALIBRATED: ("compliantSpheres", "all", {"closures": "calibrated"}),
+        CALIBRATED_ONSET: ("compliantSpheres", "all", {"closures": "calibratedOnset"}),
     }
     if subsets:
         for name in EFFECT_NAMES:
@@ -163,11 +166,13 @@ def main() -> None:
     full = next(r for r in rows if r["variant"] == FULL)
     met = float(full["cpu_ratio"]) <= TARGET
     print(f"target: compliantSpheres all <= {TARGET} x {STOCK} per step: {'met' if met else 'MISSED'}")
-    calibrated = next(r for r in rows if r["variant"] == CALIBRATED)
-    print(
-        f"calibrated closures: {float(calibrated['cpu_per_step_s']) / float(full['cpu_per_step_s']):.3f} x"
-        " the full model's CPU per step"
-    )
+    for name in (CALIBRATED, CALIBRATED_ONSET):
+        preset = next(r for r in rows if r["variant"] == name)
+        print(
+            f"{name.split()[1]} closures: "
+            f"{float(preset['cpu_per_step_s']) / float(full['cpu_per_step_s']):.3f} x"
+            " the full model's CPU per step (issue 33's target for calibratedOnset: <= 1.02)"
+        )
     print(f"CSV: {out / 'summary.csv'}, {out / 'runs.csv'}")
 
 
