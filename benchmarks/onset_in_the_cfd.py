@@ -144,18 +144,25 @@ def unsoftened(scene: Scene) -> bool:
     return own is not None and scene.material.young > 0.5 * own
 
 
-def skipped_row(name: str, preset: str, scene: Scene) -> dict:
-    """The row of a planned point not run (unsoftened)."""
+def base_row(name: str, preset: str, scene: Scene, steps: int) -> dict:
+    """A row's identity (scene, preset, E, Δt, steps), every figure NaN until measured."""
     row = {key: math.nan for key in COLUMNS}
     row.update(
         scene=name,
         preset=preset,
         youngs_modulus=scene.material.young,
         delta_t=scene.numerics.delta_t,
-        steps=0,
+        steps=steps,
         passed=None,
-        summary=f"not run: the planner keeps E = {scene.material.young:.3g} Pa (no softening)",
+        summary="",
     )
+    return row
+
+
+def skipped_row(name: str, preset: str, scene: Scene) -> dict:
+    """The row of a planned point not run (unsoftened)."""
+    row = base_row(name, preset, scene, 0)
+    row["summary"] = f"not run: the planner keeps E = {scene.material.young:.3g} Pa (no softening)"
     return row
 
 
@@ -170,16 +177,8 @@ def run_point(name: str, preset: str, out: Path) -> dict:
     if check is None:
         check = check_case(case)
     cpu = execution_times(case / "log.twoPhaseEulerFoam")
-    row = {key: math.nan for key in COLUMNS}
-    row.update(
-        scene=name,
-        preset=preset,
-        youngs_modulus=scene.material.young,
-        delta_t=scene.numerics.delta_t,
-        steps=int(cpu.size),
-        cpu_s=float(cpu[-1]),
-        cpu_per_step_ms=1e3 * float(cpu[-1]) / max(cpu.size, 1),
-    )
+    row = base_row(name, preset, scene, int(cpu.size))
+    row.update(cpu_s=float(cpu[-1]), cpu_per_step_ms=1e3 * float(cpu[-1]) / max(cpu.size, 1))
     row.update(measure(case, scene, check))
     stored = out / "points" / f"{scene.name}.json"
     stored.parent.mkdir(parents=True, exist_ok=True)
