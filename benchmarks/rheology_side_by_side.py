@@ -12,6 +12,8 @@ mesh and time step), against the laboratory's laws, with the solver's CPU cost:
    compliantSpheres' only), so that they share the contact network and Δt (elastic_courant = 1).
    Per run: (L∞−L)/L, H∞/L, time to rest, the kind's check, CPU, CPU per step and the distance to
    the laws of scenes/kinds/column_collapse/laws.py; a = 3 also at 10 cells across L (convergence).
+   The collapse also runs μ(I) with Lagrée, Staron & Popinet 2011's viscosity floor (`muIFloor`:
+   ν_min = σ (g σ)^½, 9.90e-5 m²/s for 1 mm), at 5 cells; the chute and the silo run without it.
 2. Inclined chute (kind inclinedChute): θ = 22…28°, h = 10, 20, 30 σ. The steady 1-D solution of each
    rheology (the kind's reference_profile, which the CFD chute matches within 1–2 %) gives ū and
    Fr = ū/√(g h cosθ) (Pouliquen 1999's definition; benchmarks/h_stop.py uses √(g h), 2–6 % larger),
@@ -31,10 +33,13 @@ The materials are chosen before any comparison, never fitted to it:
   soft-grain test value), at the chute tutorial's and benchmark's stiffness kn = 1000 N/m (E = 2.5 MPa).
 
     nice -n 10 .venv/bin/python benchmarks/rheology_side_by_side.py [--flows collapse,convergence,chute,silo]
-        [--aspects 1,3,6] [--out results/benchmarks/side_by_side]
+        [--aspects 1,3,6] [--collapse-rheologies default,calibrated,muI,muIFloor]
+        [--out results/benchmarks/side_by_side]
 
 Resumable: a case that ran to its end is reused, one stopped midway is resumed; one whose solver
-failed is recorded (CASE.failed) and reported, not rerun (delete the file to retry). Writes a CSV and
+failed is recorded (CASE.failed) and reported, not rerun (delete the file to retry); a case whose
+scene.toml is not this scene's (other settings) is an error, never reused, resumed or rerun. The
+collapse table merges the rows of earlier invocations (collapse.csv). Writes a CSV and
 a markdown table per flow under --out, docs/side_by_side_collapse.png and docs/side_by_side_chute.png.
 """
 
@@ -61,6 +66,7 @@ from compliant_spheres.scenes.kinds.column_collapse.aspect_sweep import aspect_s
 from compliant_spheres.scenes.kinds.column_collapse.laws import distance_to_laws, laws_of
 from compliant_spheres.scenes.kinds.inclined_chute.case import reference_profile
 from compliant_spheres.scenes.kinds.silo_discharge.laws import bulk_fraction
+from compliant_spheres.scenes.scene_file import CASE_SCENE, scene_to_toml
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
 from h_stop import BETA, LENGTH, THETA1, THETA2, pouliquen_h_stop
@@ -73,10 +79,16 @@ RHEOLOGIES: dict[str, dict[str, Any]] = {
     "calibrated": {"effects": "all", "closures": "calibrated"},
     "muI": MU_I,
 }
+# the collapse's fourth: μ(I) with Lagrée, Staron & Popinet 2011 (J. Fluid Mech. 686, 378) §2.3.1's
+# viscosity floor η_min = ρ d (g d)^½, i.e. ν_min = σ (g σ)^½ (viscosity_floor; as
+# tutorials/muIColumnCollapse/scene.toml), which keeps grains that left the jammed body (φ < φc, p = 0)
+# from sliding on without stress; the chute and the silo keep the three above
+COLLAPSE_RHEOLOGIES = (*RHEOLOGIES, "muIFloor")
 LABELS = {
     "default": 'compliantSpheres "default"',
     "calibrated": 'compliantSpheres "calibrated"',
     "muI": "μ(I)",
+    "muIFloor": "μ(I) with ν_min",
 }
 CHUTE_GRAINS = {"sigma": 5e-4, "rho_p": 2500.0, "e": 0.9, "mu": 0.5, "kn": 1000.0}
 CHUTE_ANGLES = (22.0, 24.0, 26.0, 28.0)
@@ -90,10 +102,19 @@ def read_toml(path: Path) -> dict:
     return tomllib.loads(path.read_text())
 
 
+def viscosity_floor(raw: dict) -> float:
+    """Lagrée et al. 2011's η_min/ρ = σ (g σ)^½ [m²/s] for the grains of the scene table `raw`."""
+    sigma = float(raw["material"]["sigma"])
+    return sigma * math.sqrt(float(raw["flow"].get("g", G)) * sigma)
+
+
 def with_model(raw: dict, name: str) -> dict:
     """A scene table with [model] set to the rheology `name` (other [model] keys dropped)."""
     table = {section: dict(values) for section, values in raw.items()}
-    table["model"] = dict(RHEOLOGIES[name])
+    if name == "muIFloor":
+        table["model"] = {**MU_I, "nu_min": viscosity_floor(raw)}
+    else:
+        table["model"] = dict(RHEOLOGIES[name])
     return table
 
 
@@ -111,6 +132,12 @@ def cpu_and_steps(case: Path) -> tuple[float, int]:
 
 def run_or_reuse(scene: Scene, case: Path, label: str) -> tuple[Any | None, str]:
     """The kind's check of the case (run or resumed here unless it ran to its end) and a note."""
+    carried = case / CASE_SCENE
+    if carried.is_file() and carried.read_text() != scene_to_toml(scene):
+        raise ValueError(
+            f"{case}: its {CASE_SCENE} is not this scene's (other settings); it is neither reused, resumed "
+            "nor rerun as this one: move it aside to run this scene there"
+        )
     failed = case.with_name(case.name + ".failed")
     try:
         return check_case(case), "reused"
@@ -275,13 +302,14 @@ def collapse_verdict(report: Any) -> str:
 
 
 def run_collapse(
-    out: Path, aspects: list[float], cells_list: list[int], names: tuple[str, ...] = tuple(RHEOLOGIES)
+    out: Path, aspects: list[float], cells_list: list[int], names: tuple[str, ...] = COLLAPSE_RHEOLOGIES
 ) -> list[dict]:
     """Every (rheology, a, cells) collapse, run or reused, as rows (rheologies in the order `names`)."""
     raw, planned = collapse_base()
     print(
-        f"collapse: the planner's E for sweep.toml is {planned:.6g} Pa; all three run at "
-        f"{raw['material']['youngs_modulus']:.3g} Pa, packing static",
+        f"collapse: the planner's E for sweep.toml is {planned:.6g} Pa; every rheology runs at "
+        f"{raw['material']['youngs_modulus']:.3g} Pa, packing static (muIFloor's ν_min = "
+        f"{viscosity_floor(raw):.3g} m²/s)",
         flush=True,
     )
     rows = []
@@ -339,15 +367,20 @@ def collapse_markdown(rows: list[dict]) -> str:
 
 
 def plot_collapse(rows: list[dict], path: Path) -> None:
-    """Run-out and H∞/L against a: the three rheologies (5 and 10 cells) and the published laws."""
+    """Run-out and H∞/L against a: the rheologies (5 and 10 cells) and the published laws."""
     import matplotlib
 
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
 
     fine = np.geomspace(0.7, 8.0, 200)
-    figure, axes = plt.subplots(1, 2, figsize=(11, 4.8))
-    colours = {"default": "tab:blue", "calibrated": "tab:orange", "muI": "tab:green"}
+    figure, axes = plt.subplots(1, 2, figsize=(12, 7.0))
+    colours = {
+        "default": "tab:blue",
+        "calibrated": "tab:orange",
+        "muI": "tab:green",
+        "muIFloor": "tab:purple",
+    }
     for axis, quantity, key, ylabel in (
         (axes[0], "runout", "runout_normalised", r"$(L_\infty - L)/L$"),
         (axes[1], "height", "height_normalised", r"$H_\infty/L$"),
@@ -355,7 +388,7 @@ def plot_collapse(rows: list[dict], path: Path) -> None:
         for law, style in zip(laws_of(quantity), ("k-", "k--", "k:"), strict=False):
             axis.plot(fine, law(fine), style, lw=1.2, label=law.label)
         before = "runout_before_far_wall_normalised"
-        for name in RHEOLOGIES:
+        for name in COLLAPSE_RHEOLOGIES:
             for cells, marker, fill in ((5, "o-", "full"), (10, "s--", "none")):
                 mine = [r for r in rows if r["rheology"] == name and r["cells_across"] == cells]
                 mine = [r for r in mine if math.isfinite(r[key]) and r[key] > 0]
@@ -386,9 +419,10 @@ def plot_collapse(rows: list[dict], path: Path) -> None:
         axis.set_xticks([1, 2, 3, 6], labels=["1", "2", "3", "6"])
         axis.xaxis.set_minor_formatter(plt.NullFormatter())
         axis.grid(True, which="both", alpha=0.3)
-        axis.legend(fontsize=6.5, loc="upper left")
+        # below the panel: the points of a = 3 and 6 lie where an inner legend would sit
+        axis.legend(fontsize=7, loc="upper center", bbox_to_anchor=(0.5, -0.13), ncol=2, frameon=False)
     figure.suptitle(
-        "Column collapse, 1 mm glass, L = 10 mm, static packing, the same E and Δt for the three rheologies",
+        "Column collapse, 1 mm glass, L = 10 mm, static packing, the same E and Δt for every rheology",
         fontsize=10,
     )
     figure.tight_layout()
@@ -406,7 +440,7 @@ def report_collapse(rows: list[dict], out: Path, figures: Path) -> None:
         rows = rows + [
             r for r in earlier if (r["rheology"], r["aspect_ratio"], r["cells_across"]) not in keep
         ]
-    order = list(RHEOLOGIES)
+    order = list(COLLAPSE_RHEOLOGIES)
     rows.sort(key=lambda r: (r["cells_across"], r["aspect_ratio"], order.index(r["rheology"])))
     write_csv(path, rows)
     table = collapse_markdown(rows)
@@ -761,6 +795,11 @@ def main() -> None:
         "chute, silo",
     )
     parser.add_argument("--aspects", default="1,3,6", help="collapse aspect ratios a = H/L")
+    parser.add_argument(
+        "--collapse-rheologies",
+        default=",".join(COLLAPSE_RHEOLOGIES),
+        help="the collapse's (5 cells) rheologies, run in this order; the table keeps earlier rows",
+    )
     parser.add_argument("--convergence-aspect", type=float, default=3.0)
     parser.add_argument("--chute-end-time", type=float, default=0.1, help="s, the CFD chutes' run")
     parser.add_argument(
@@ -788,8 +827,14 @@ def main() -> None:
         )
     args.out.mkdir(parents=True, exist_ok=True)
     aspects = [float(a) for a in args.aspects.split(",")]
+    names = tuple(name.strip() for name in args.collapse_rheologies.split(",") if name.strip())
+    if set(names) - set(COLLAPSE_RHEOLOGIES):
+        parser.error(
+            f"--collapse-rheologies: unknown {', '.join(sorted(set(names) - set(COLLAPSE_RHEOLOGIES)))}; "
+            f"admissible: {', '.join(COLLAPSE_RHEOLOGIES)}"
+        )
     if "collapse" in flows or "convergence" in flows:
-        rows = run_collapse(args.out, aspects, [5]) if "collapse" in flows else []
+        rows = run_collapse(args.out, aspects, [5], names) if "collapse" in flows else []
         if "convergence" in flows:
             # the two rheologies furthest apart first: the finer runs cost 8 times the coarse ones
             rows += run_collapse(args.out, [args.convergence_aspect], [10], ("default", "muI", "calibrated"))
