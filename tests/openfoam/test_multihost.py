@@ -171,6 +171,56 @@ class Runs:
     seconds: dict[str, float]
 
 
+# The 2-host run takes 8–45 s here. Once, in a fresh-clone suite under load (2026-12-24), OpenMPI's
+# launch of the second host's daemon never reported back and mpirun waited for ever: past this
+# deadline the run is killed (its daemons too) and started once more; a second hang fails the test
+# rather than the CI's time limit
+LAUNCH_DEADLINE = 180.0  # s
+
+
+def stop_host_processes(hosts: TwoHosts, process: subprocess.Popen) -> None:
+    """Kill a hung run: its process group, and what runs in the hosts' namespaces (the daemonised orteds)."""
+    os.killpg(process.pid, signal.SIGKILL)
+    process.communicate()
+    for name in hosts.names:
+        for pid in ip("netns", "pids", name).split():
+            try:
+                os.kill(int(pid), signal.SIGKILL)
+            except ProcessLookupError:
+                pass
+
+
+def two_host_run(
+    hosts: TwoHosts, scene: Path, case: Path, wanted: set[int]
+) -> tuple[subprocess.Popen, str, str, set[int]]:
+    """`run` in the first host, watching which namespaces its ranks run in; one retry after a hang."""
+    for attempt in range(2):
+        extra = ("--overwrite",) if attempt else ()
+        process = hosts.run(
+            0,
+            run_command(scene, case, *extra),
+            stdout=subprocess.PIPE,
+            stderr=subprocess.PIPE,
+            text=True,
+            start_new_session=True,
+        )
+        deadline, used = time.perf_counter() + LAUNCH_DEADLINE, set()
+        while process.poll() is None and time.perf_counter() < deadline:
+            used |= solver_namespaces(case, wanted)  # which namespaces the ranks run in, while they run
+            time.sleep(0.05)
+        if process.poll() is not None:
+            stdout, stderr = process.communicate()
+            return process, stdout, stderr, used
+        stop_host_processes(hosts, process)
+        print(
+            f"the 2-host run hung for {LAUNCH_DEADLINE:.0f} s (attempt {attempt + 1}); killed",
+            file=sys.stderr,
+        )
+    pytest.fail(
+        f"the 2-host run hung twice for {LAUNCH_DEADLINE:.0f} s (OpenMPI's launch into the namespaces)"
+    )
+
+
 @pytest.fixture(scope="module")
 def runs(hosts: TwoHosts, tmp_path_factory: pytest.TempPathFactory, foam_env: dict) -> Runs:
     """The serial run (here), the 2-host run (started in the first host), and a 2-local-rank run timed."""
@@ -180,14 +230,8 @@ def runs(hosts: TwoHosts, tmp_path_factory: pytest.TempPathFactory, foam_env: di
     scene, case = scene_file(folder, "twohosts", across(hosts)), folder / "twohosts"
     wanted = {os.stat(f"/run/netns/{name}").st_ino for name in hosts.names}
     sent = (hosts.bytes_sent(0), hosts.bytes_sent(1))
-    start, used = time.perf_counter(), set()
-    process = hosts.run(
-        0, run_command(scene, case), stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True
-    )
-    while process.poll() is None:  # which namespaces the ranks run in, seen while they run
-        used |= solver_namespaces(case, wanted)
-        time.sleep(0.05)
-    stdout, stderr = process.communicate()
+    start = time.perf_counter()
+    process, stdout, stderr, used = two_host_run(hosts, scene, case, wanted)
     seconds = {"2 hosts": time.perf_counter() - start}
     assert process.returncode == 0, stdout + stderr
     sent = (hosts.bytes_sent(0) - sent[0], hosts.bytes_sent(1) - sent[1])
