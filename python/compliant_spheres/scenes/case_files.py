@@ -313,21 +313,7 @@ def fv_solution(numerics: Numerics, max_iterations: int = 50) -> dict[str, Any]:
                     },
                 ),
                 ('"U.*"', {**smooth, "tolerance": 1e-12, "minIter": 0}),
-                # The energies' equations are not symmetric (convection): symGaussSeidel left e.particles
-                # at its 50-sweep cap in every corrector (residual ~1e-5 against 1e-8), where DILU-
-                # preconditioned BiCGStab meets the tolerance in 9 iterations on average; on the
-                # collapse tutorial 3 % less CPU side by side, the same deposit (docs/performance.md)
-                (
-                    '"(h|e).*"',
-                    {
-                        "solver": "PBiCGStab",
-                        "preconditioner": "DILU",
-                        "tolerance": 1e-8,
-                        "relTol": 0,
-                        "maxIter": max_iterations,
-                        "minIter": 1,
-                    },
-                ),
+                ('"(h|e).*"', {**smooth, "tolerance": 1e-8, "minIter": 1}),
                 ('"(k|epsilon|Theta).*"', {**smooth, "tolerance": 1e-8, "minIter": 1}),
             ]
         ),
