@@ -130,6 +130,17 @@ def cpu_and_steps(case: Path) -> tuple[float, int]:
     return cpu, steps
 
 
+def run_cost(case: Path, note: str) -> dict[str, Any]:
+    """A row's cost columns: the solver's CPU, its steps, CPU per step (NaN before any run) and the note."""
+    cpu, steps = cpu_and_steps(case) if (case / "log.twoPhaseEulerFoam").exists() else (math.nan, 0)
+    return {
+        "cpu_s": cpu,
+        "steps": steps,
+        "cpu_per_step_ms": 1e3 * cpu / steps if steps else math.nan,
+        "note": note,
+    }
+
+
 def run_or_reuse(scene: Scene, case: Path, label: str) -> tuple[Any | None, str]:
     """The kind's check of the case (run or resumed here unless it ran to its end) and a note."""
     carried = case / CASE_SCENE
@@ -232,7 +243,6 @@ def collapse_scene(raw: dict, name: str, aspect: float, cells: int) -> Scene:
 def collapse_row(name: str, scene: Scene, case: Path, report: Any, note: str) -> dict:
     """One collapse run's figures (NaN where the run has none)."""
     a = scene.flow.aspect_ratio
-    cpu, steps = cpu_and_steps(case) if (case / "log.twoPhaseEulerFoam").exists() else (math.nan, 0)
     row: dict[str, Any] = {
         "rheology": name,
         "aspect_ratio": a,
@@ -243,10 +253,7 @@ def collapse_row(name: str, scene: Scene, case: Path, report: Any, note: str) ->
         "height_normalised": math.nan,
         "time_to_rest_s": math.nan,
         "check": "not run",
-        "cpu_s": cpu,
-        "steps": steps,
-        "cpu_per_step_ms": 1e3 * cpu / steps if steps else math.nan,
-        "note": note,
+        **run_cost(case, note),
     }
     if report is None:
         return row
@@ -550,7 +557,6 @@ def chute_cfd_scene(name: str, end_time: float, theta: float = 24.0, depth_sigma
 
 def chute_cfd_row(name: str, scene: Scene, case: Path, report: Any, note: str) -> dict:
     """A CFD chute's cost and its deviations from its own 1-D solution."""
-    cpu, steps = cpu_and_steps(case) if (case / "log.twoPhaseEulerFoam").exists() else (math.nan, 0)
     row: dict[str, Any] = {
         "rheology": name,
         "theta_deg": scene.flow.theta,
@@ -558,10 +564,7 @@ def chute_cfd_row(name: str, scene: Scene, case: Path, report: Any, note: str) -
         "cells": scene.mesh.cells_across,
         "delta_t_s": scene.numerics.delta_t,
         "end_time_s": scene.numerics.end_time,
-        "cpu_s": cpu,
-        "steps": steps,
-        "cpu_per_step_ms": 1e3 * cpu / steps if steps else math.nan,
-        "note": note,
+        **run_cost(case, note),
     }
     if report is not None:
         for quantity in ("phi", "u", "T", "p"):
@@ -714,16 +717,12 @@ def silo_scene(name: str) -> Scene:
 
 def silo_row(name: str, scene: Scene, case: Path, report: Any, note: str) -> dict:
     """W, Beverloo's C and the cost of one silo run (CPU of the fill and of the discharge)."""
-    cpu, steps = cpu_and_steps(case) if (case / "log.twoPhaseEulerFoam").exists() else (math.nan, 0)
     row: dict[str, Any] = {
         "rheology": name,
         "case": str(case.relative_to(ROOT)) if case.is_relative_to(ROOT) else str(case),
         "youngs_modulus_pa": scene.material.youngs_modulus,
         "delta_t_s": scene.numerics.delta_t,
-        "cpu_s": cpu,
-        "steps": steps,
-        "cpu_per_step_ms": 1e3 * cpu / steps if steps else math.nan,
-        "note": note,
+        **run_cost(case, note),
     }
     if report is None:
         return row
