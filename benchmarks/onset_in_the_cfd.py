@@ -42,7 +42,7 @@ from tqdm import tqdm
 from compliant_spheres.harness.check import check_case
 from compliant_spheres.harness.pipeline import run_scene
 from compliant_spheres.openfoam.read import read_fields, time_folders
-from compliant_spheres.scenes import scene_from_dict
+from compliant_spheres.scenes import KindReport, scene_from_dict
 from compliant_spheres.scenes.kinds.column_collapse.measure import read_history
 from compliant_spheres.scenes.kinds.settling_column.check import compare_bed
 from compliant_spheres.scenes.schema import Scene
@@ -109,7 +109,7 @@ def point_scene(name: str, preset: str) -> Scene:
     return scene_from_dict(raw)
 
 
-def measure(case: Path, scene: Scene, check) -> dict:
+def measure(case: Path, scene: Scene, check: KindReport | None) -> dict:
     """The kind's figures of one finished run: the bed, the deposit or the uniform state."""
     fields = read_fields(case, time_folders(case)[-1])
     row = {

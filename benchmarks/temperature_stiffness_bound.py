@@ -17,7 +17,8 @@ closure that depends on the grains' stiffness (or a T balance with the network's
 can meet the target.
 
 A second bound needs no κ*: below φc the same balance ties T* to s/p, (s/p) √T* = c_η, one constant
-per (e, μ) (c_η = (J/15)/((1 + ε) √π/12); 0.3026 at e = 0.7, μ = 0.5, in every preset), while the
+per (e, μ) (c_η = (J/15)/((1 + ε) √π/12), MODEL.md's collisional s/p (eqs. 41–42) times √T*;
+0.3026 at e = 0.7, μ = 0.5, in every preset), while the
 DEM's (s/p) √T* spreads over each pair's collisional points. With the model's s/p within 10 % of
 the DEM's (the s/p target), its T* = c_η²/(s/p)² can be within 20 % of the DEM's at all of them only
 if (X_max/X_min · 0.9/1.1)² ≤ 1.5, X = (s/p) √T* of the DEM.
