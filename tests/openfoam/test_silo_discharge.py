@@ -98,3 +98,32 @@ def test_the_tutorials_compare_script_reads_and_draws_the_case(
     assert status == (0 if check_silo(case, scene, None, 0.05).passed else 1)
     assert figure.stat().st_size > 10_000
     assert compare.main([str(tmp_path / "absent")]) == 2
+
+
+GLASS_FILL = {
+    "scene": {"name": "glass_fill", "kind": "siloDischarge"},
+    "material": {"sigma": 1e-3, "rho_p": 2500.0, "e": 0.9, "mu": 0.4, "youngs_modulus": 6.3e10},
+    "model": {"effects": "all"},
+    "flow": {
+        "orifice": 0.008,
+        "width": 0.04,
+        "fill_height": 0.04,
+        "collector_depth": 0.02,
+        "fill_time": 0.02,
+    },
+    "mesh": {"cells_across": 2},
+    "numerics": {"delta_t": 1e-4, "outer_correctors": 3, "end_time": 0.0202, "write_interval": 0.01},
+}
+
+
+def test_a_glass_fill_carries_its_weight_at_glass_stiffness(tmp_path: Path) -> None:
+    """Glass's own E (63 GPa) at Δt = 1e-4 s (80 elastic crossings of a 4 mm cell): the fill up to the
+    open top (the default headroom 0), in hydrostatic air, carries its weight on the floor within 5 %
+    (p and the viscous creep's normal stress; docs/hard-cases.md section 8). With headroom 0.1 (an
+    empty row above the jammed top) the same fill reads 5 to 900 times its weight."""
+    scene = scene_from_dict(GLASS_FILL)
+    case = tmp_path / "case"
+    run_scene(scene, case)
+    fill = check_silo(case, scene, None, 0.05).fill
+    assert abs(fill.base_ratio - 1.0) < 0.05, fill
+    assert 0.0 <= fill.viscous_share < 0.2

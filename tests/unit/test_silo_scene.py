@@ -59,10 +59,12 @@ def test_bad_values_are_errors_naming_the_key(section: str, key: str, value: obj
 
 
 def test_the_mesh_puts_whole_cells_across_the_orifice_and_the_walls() -> None:
-    """4 cells of 5 mm across the 20 mm orifice, 6 on each side (80 mm), 18 rows above, 12 below."""
+    """4 cells of 5 mm across the 20 mm orifice, 6 on each side (80 mm), 16 rows above (the fill up
+    to the open top; 18 with headroom 0.1), 12 below."""
     mesh = silo_mesh(scene_from_dict(SCENE))
-    assert (mesh.cell, mesh.orifice, mesh.side, mesh.silo_rows, mesh.collector_rows) == (0.005, 4, 6, 18, 12)
-    assert mesh.cells == mesh.nx * 30 == len(mesh.centres()[0])
+    assert (mesh.cell, mesh.orifice, mesh.side, mesh.silo_rows, mesh.collector_rows) == (0.005, 4, 6, 16, 12)
+    assert mesh.cells == mesh.nx * 28 == len(mesh.centres()[0])
+    assert silo_mesh(scene_with("flow", headroom=0.1)).silo_rows == 18
     patches = block_mesh_dict(mesh)["boundary"][0::2]
     assert {"orificeFill", "orificeJet", "top", "outlet", "frontAndBack"} <= set(patches)
 
@@ -125,3 +127,41 @@ def test_the_sweep_keeps_the_cells_and_rounds_the_orifice() -> None:
     assert (point.flow.width, point.flow.fill_height) == (0.08, 0.08)
     with pytest.raises(ValueError, match="--width"):
         orifice_scene(base, 0.08)
+
+
+def test_the_initial_fluid_pressure_is_hydrostatic_down_to_the_outlet() -> None:
+    """0/p: the atmosphere's pressure half a cell above the top row's centres, and the outlet's
+    pressure (atmosphere_pressures) half a cell below the collector's bottom row: one column."""
+    from compliant_spheres.scenes.kinds.silo_discharge.case import (
+        GAS_PRESSURE,
+        atmosphere_pressures,
+        initial_pressure,
+    )
+
+    scene = scene_with("flow", headroom=0.0)
+    mesh = silo_mesh(scene)
+    _, y = mesh.centres()
+    p = initial_pressure(scene, mesh)
+    weight = fluid_density(scene) * scene.flow.g
+    top, bottom = y == y.max(), y == y.min()
+    assert p[top] == pytest.approx(GAS_PRESSURE + weight * 0.5 * mesh.cell, rel=1e-14)
+    outlet = atmosphere_pressures(scene, mesh)["outlet"]
+    assert p[bottom] + weight * 0.5 * mesh.cell == pytest.approx(outlet, rel=1e-14)
+
+
+def test_the_floors_viscous_normal_stress_of_a_creeping_row() -> None:
+    """A bottom row creeping down uniformly at v: ρp φ ν (2 − 2/3) v/(Δ/2), negative (compressive
+    on the floor: the measure subtracts it, so the floor's load grows)."""
+    from compliant_spheres.scenes.kinds.silo_discharge.measure import fill_cells, floor_viscous_stress
+
+    scene = scene_with("flow", headroom=0.0)
+    mesh = silo_mesh(scene)
+    _, y = mesh.centres()
+    bottom = fill_cells(mesh) & (y < mesh.cell)
+    cells = y.size
+    velocity = np.zeros((3, cells))
+    velocity[1] = -1e-7
+    alpha, nut = np.full(cells, 0.59), np.full(cells, 1e3)
+    stress = floor_viscous_stress(alpha, velocity, nut, mesh, bottom, 2500.0)
+    expected = 2500.0 * 0.59 * 1e3 * (4.0 / 3.0) * (-1e-7) / (0.5 * mesh.cell)
+    assert stress == pytest.approx(np.full(bottom.sum(), expected), rel=1e-12)

@@ -59,7 +59,8 @@ class SiloDischarge:
     specularity: float = 0.5  # JohnsonJacksonParticleSlip's coefficient (walls = JohnsonJackson)
     floor: str = "noSlip"  # the silo's floor: noSlip (rough) | slip
     collector_depth: float | None = None  # m, the collection region's depth; default 3 D
-    headroom: float = 0.1  # the room above the fill, a fraction of fill_height
+    # the room above the fill, a fraction of fill_height; 0: the fill reaches the open top, since at a
+    headroom: float = 0.0  # stiff E an empty row above a jammed top leaks grains (docs/hard-cases.md §8)
     fill_time: float = 0.05  # s, how long the fill stands on the closed orifice before it opens
     g: float = 9.81  # m/s², pointing down (−y)
 
@@ -286,6 +287,14 @@ def atmosphere_pressures(scene: Scene, mesh: SiloMesh) -> dict[str, float]:
     return {"top": GAS_PRESSURE, "outlet": GAS_PRESSURE + drop}
 
 
+def initial_pressure(scene: Scene, mesh: SiloMesh) -> np.ndarray:
+    """The fluid's hydrostatic pressure in every cell, GAS_PRESSURE at the open top: a uniform start
+    sets the fluid flowing down into the fill by its own weight, and across a jammed top that flow
+    lifts grains out of it (the α equation's relative flux upwinds the grains from below)."""
+    _, y = mesh.centres()
+    return GAS_PRESSURE + fluid_density(scene) * scene.flow.g * (mesh.silo_rows * mesh.cell - y)
+
+
 def write_fields(scene: Scene, case: Path, mesh: SiloMesh) -> None:
     """0/: the fill at rest in still fluid; the open patches at the atmosphere's pressure."""
     walls = (*SILO_WALLS, *FLOOR, *COLLECTOR_WALLS)
@@ -325,7 +334,8 @@ def write_fields(scene: Scene, case: Path, mesh: SiloMesh) -> None:
     pressure = dimensions(mass=1, length=-1, time=-2)
     gas = uniform(GAS_PRESSURE)
     calculated = boundary({patch: {"type": "calculated", "value": gas} for patch in PATCHES})
-    write_field(case, "p", "scalar", pressure, gas, calculated)
+    hydrostatic = Field([float(v) for v in initial_pressure(scene, mesh)], name="List<scalar>")
+    write_field(case, "p", "scalar", pressure, hydrostatic, calculated)
     p_rgh = {wall: {"type": "fixedFluxPressure", "value": gas} for wall in walls}
     for patch, value in atmosphere_pressures(scene, mesh).items():
         p_rgh[patch] = {"type": "prghPressure", "p": uniform(value), "value": uniform(value)}

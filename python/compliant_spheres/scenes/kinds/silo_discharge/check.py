@@ -132,7 +132,8 @@ class SiloCheck:
         f, w = self.fill, self.window
         lines = [
             f"fill before opening: base pressure {f.base_pressure:.4g} Pa (floor {f.base_range[0]:.4g} … "
-            f"{f.base_range[1]:.4g}), weight {f.weight:.4g} Pa: ratio {f.base_ratio:.4f} "
+            f"{f.base_range[1]:.4g}; viscous share {f.viscous_share:.1%}), weight {f.weight:.4g} Pa: "
+            f"ratio {f.base_ratio:.4f} "
             f"({'judged' if self.scene.flow.walls == 'slip' else 'not judged: walls carry a share'}, "
             f"tolerance {self.tolerance:g})",
             f"volume balance: largest error {self.balance_error:.2e} (tolerance {BALANCE_TOLERANCE:g})",

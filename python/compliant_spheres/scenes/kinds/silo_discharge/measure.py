@@ -9,9 +9,14 @@ the orifice, its steady window, and the particles' volume balance.
   fill is high; the fill's height at the window's end is reported as what "high" is here).
 - The balance: the fill's particle volume from the written fields (α in every cell above the floor)
   against its initial volume less ∫Q dt up to that time.
-- Before opening: the fill's base pressure is p extrapolated from the bottom row of cells to the
-  floor, p + (ρp − ρf) φ g Δ/2, averaged over the floor, against the fill's buoyant weight per unit
-  width, (ρp − ρf) g V_fill/width (frictionless walls: the floor carries it all).
+- Before opening: the fill's base pressure is the floor's normal stress, averaged over the floor,
+  against the fill's buoyant weight per unit width, (ρp − ρf) g V_fill/width (frictionless walls:
+  the floor carries it all). The normal stress is p extrapolated from the bottom row of cells to the
+  floor, p + (ρp − ρf) φ g Δ/2, less the particles' viscous normal stress there,
+  ρp φ ν (2 ∂v/∂y − (2/3) ∇·u) (the stress twoPhaseEulerFoam applies, −αρν dev(2D);
+  ∂v/∂y = v/(Δ/2) to the floor, where v = 0): a fill at rest still creeps at ~1e-7 m/s as its
+  contacts settle, and at the viscosity cap (nuMax 1e3 m²/s) that creep carries 5–15 % of a glass
+  fill's weight (docs/hard-cases.md section 8).
 """
 
 from __future__ import annotations
@@ -40,11 +45,12 @@ class FillAtRest:
     """The fill on the closed orifice at fill_time."""
 
     weight: float  # Pa: its buoyant weight per unit width
-    base_pressure: float  # Pa: the floor's mean particle pressure
+    base_pressure: float  # Pa: the floor's mean normal stress (particle pressure and viscous part)
     base_range: tuple[float, float]  # Pa: its least and largest over the floor
     wall_y: np.ndarray  # m: heights of the wall cells
     wall_pressure: np.ndarray  # Pa: p in the cells beside the side walls (mean of both walls)
     static_pressure: np.ndarray  # Pa: the reference's static bed at those heights
+    viscous_share: float = 0.0  # of the base pressure, what the viscous normal stress carries
 
     @property
     def base_ratio(self) -> float:
@@ -102,7 +108,8 @@ def fill_at_rest(case: Path, scene: Scene) -> FillAtRest:
     silo = fill_cells(mesh)
     gamma = buoyant_weight_density(scene)
     bottom = silo & (y < mesh.cell)
-    base = fields.p[bottom] + gamma * fields.alpha[bottom] * 0.5 * mesh.cell
+    viscous = floor_viscous_stress(fields.alpha, fields.U, fields.nut, mesh, bottom, scene.material.rho_p)
+    base = fields.p[bottom] + gamma * fields.alpha[bottom] * 0.5 * mesh.cell - viscous
     weight = gamma * float(fields.alpha[silo].sum()) * mesh.cell**2 / mesh.width
     left, right = silo & (x < mesh.cell), silo & (x > mesh.width - mesh.cell)
     order = np.argsort(y[left])
@@ -110,8 +117,28 @@ def fill_at_rest(case: Path, scene: Scene) -> FillAtRest:
     wall_p = 0.5 * (fields.p[left][order] + fields.p[right][np.argsort(y[right])])
     _, static = integrate_down(scene, scene.flow.fill, np.clip(wall_y, 0.0, scene.flow.fill))
     return FillAtRest(
-        weight, float(base.mean()), (float(base.min()), float(base.max())), wall_y, wall_p, static
+        weight,
+        float(base.mean()),
+        (float(base.min()), float(base.max())),
+        wall_y,
+        wall_p,
+        static,
+        float(-viscous.mean() / base.mean()),
     )
+
+
+def floor_viscous_stress(
+    alpha: np.ndarray, velocity: np.ndarray, nut: np.ndarray, mesh: SiloMesh, bottom: np.ndarray, rho_p: float
+) -> np.ndarray:
+    """ρp φ ν (2 ∂v/∂y − (2/3) ∇·u) at the floor below each bottom-row cell [Pa]: v = 0 on the floor,
+    ∂u/∂x by central differences along the row (one-sided at its ends)."""
+    x = mesh.centres()[0][bottom]
+    order = np.argsort(x)
+    u, v = velocity[0][bottom][order], velocity[1][bottom][order]
+    dv_dy = v / (0.5 * mesh.cell)
+    du_dx = np.gradient(u, x[order]) if u.size > 1 else np.zeros_like(u)
+    stress = rho_p * alpha[bottom][order] * nut[bottom][order] * (2.0 * dv_dy - (2.0 / 3.0) * (du_dx + dv_dy))
+    return stress[np.argsort(order)]
 
 
 def orifice_flux(case: Path) -> tuple[np.ndarray, np.ndarray]:
