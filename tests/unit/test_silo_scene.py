@@ -165,3 +165,24 @@ def test_the_floors_viscous_normal_stress_of_a_creeping_row() -> None:
     stress = floor_viscous_stress(alpha, velocity, nut, mesh, bottom, 2500.0)
     expected = 2500.0 * 0.59 * 1e3 * (4.0 / 3.0) * (-1e-7) / (0.5 * mesh.cell)
     assert stress == pytest.approx(np.full(bottom.sum(), expected), rel=1e-12)
+
+
+def test_a_similar_sweep_point_is_the_base_silo_scaled_with_the_orifice() -> None:
+    """silo-sweep --similar: the same cells across D and the same mesh, the silo, fill and collector
+    in D, the time step in proportion to D, and the discharge's duration in (D/g)^½ rounded up to
+    whole write intervals."""
+    from compliant_spheres.scenes.kinds.silo_discharge.orifice_sweep import similar_scene
+
+    base = scene_from_dict(SCENE)
+    point = similar_scene(base, 0.04)
+    assert point.mesh.cells_across == base.mesh.cells_across
+    assert silo_mesh(point).cells == silo_mesh(base).cells
+    assert point.flow.silo_width == pytest.approx(2.0 * base.flow.silo_width)
+    assert point.flow.fill == pytest.approx(2.0 * base.flow.fill)
+    assert point.flow.collector == pytest.approx(2.0 * base.flow.collector)
+    discharge = (base.numerics.end_time - base.flow.fill_time) * math.sqrt(2.0)  # 0.255 s
+    assert point.numerics.end_time == pytest.approx(base.flow.fill_time + 0.26)
+    assert point.numerics.end_time - base.flow.fill_time >= discharge
+    assert point.numerics.delta_t == pytest.approx(2.0 * base.numerics.delta_t)
+    with pytest.raises(ValueError, match="--width"):
+        similar_scene(base, 0.0)

@@ -26,6 +26,13 @@ def register(commands: argparse._SubParsersAction) -> None:
         help="comma-separated orifice widths D in m (default 6,10,14,20,28,40 grain diameters), "
         "each rounded to whole cells of the base scene's",
     )
+    parser.add_argument(
+        "--similar",
+        action="store_true",
+        help="scale the base silo with D instead: the same cells across the orifice, silo width, fill "
+        "height and collector depth in D, time step in proportion to D (it must divide the fill's time "
+        "and the write interval) and discharge time in (D/g)^1/2",
+    )
     add_kind_sweep_options(parser, "results/silo-sweep", "the check's tolerance on the fill's base pressure")
     parser.set_defaults(handler=handle)
 
@@ -40,8 +47,10 @@ def handle(args: argparse.Namespace) -> int:
     base, tolerance = kind_sweep.base_scene(args, "silo-sweep", check_silo, "siloDischarge")
     sigma = base.material.sigma
     widths = args.width or [n * sigma for n in orifice_sweep.DEFAULT_ORIFICES_IN_GRAINS]
-    scenes = orifice_sweep.orifice_scenes(base, widths, sweep.point_name)
+    scenes = orifice_sweep.orifice_scenes(base, widths, sweep.point_name, args.similar)
     command = kind_sweep.point_command(args, "silo-sweep", "--width", widths)
+    if args.similar:
+        command.append("--similar")
     status = sweep_batch(args, "silo-sweep", scenes, command)
     if status is not None:
         return status

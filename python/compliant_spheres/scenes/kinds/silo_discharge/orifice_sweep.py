@@ -6,6 +6,13 @@ Every point keeps the base scene's cell size, silo width, fill height, collector
 2 D), material, model and numerics: only D (a whole number of cells) changes, so that W(D) is
 measured on one mesh spacing at one fill, as Beverloo's law is stated (W independent of the fill's
 height and of the silo's width once these are large).
+
+With `similar` (silo-sweep --similar) every point is instead the base silo scaled with D: the same
+cells across the orifice, silo width, fill height and collector depth in D, the time step in
+proportion to D (so the same elastic crossings of a cell per step), and the discharge's duration
+in (D/g)^½. Every point then resolves its orifice and its contact network alike (W depends on both:
+docs/validation.md "The silo"), and costs about the same. The scaled step must divide the fill's
+time on the closed orifice and the write interval (the scene's own check says so otherwise).
 """
 
 from __future__ import annotations
@@ -55,9 +62,40 @@ def orifice_scene(base: Scene, orifice: float) -> Scene:
     )
 
 
-def orifice_scenes(base: Scene, orifices: Sequence[float], name: Callable[[Scene], str]) -> list[Scene]:
-    """One scene per orifice width, named by `name` (the sweep's label-and-hash folder names)."""
-    scenes = [orifice_scene(base, d) for d in orifices]
+def similar_scene(base: Scene, orifice: float) -> Scene:
+    """The base silo scaled to an orifice of `orifice` m: its cells across D, silo width, fill height
+    and collector depth in D, its time step in proportion to D, and its discharge's duration in
+    (D/g)^½, rounded up to whole write intervals (the fill's time on the closed orifice is kept)."""
+    if not (orifice > 0 and math.isfinite(orifice)):
+        raise ValueError(f"--width = {orifice!r} is out of range; admissible: finite numbers > 0")
+    flow, numerics = base.flow, base.numerics
+    scale = orifice / flow.orifice
+    interval = numerics.write_interval or numerics.end_time - flow.fill_time
+    writes = math.ceil((numerics.end_time - flow.fill_time) * math.sqrt(scale) / interval - 1e-9)
+    return replace(
+        base,
+        name=f"D{orifice * 1e3:.4g}mm",
+        flow=replace(
+            flow,
+            orifice=orifice,
+            width=flow.silo_width * scale,
+            fill_height=flow.fill * scale,
+            collector_depth=flow.collector * scale,
+        ),
+        numerics=replace(
+            numerics,
+            delta_t=float(f"{numerics.delta_t * scale:.12g}"),
+            end_time=round(flow.fill_time + writes * interval, 12),
+        ),
+    )
+
+
+def orifice_scenes(
+    base: Scene, orifices: Sequence[float], name: Callable[[Scene], str], similar: bool = False
+) -> list[Scene]:
+    """One scene per orifice width (the base's cells, or with `similar` the base scaled with D),
+    named by `name` (the sweep's label-and-hash folder names)."""
+    scenes = [similar_scene(base, d) if similar else orifice_scene(base, d) for d in orifices]
     return [replace(scene, name=name(scene)) for scene in scenes]
 
 
