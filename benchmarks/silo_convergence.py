@@ -86,7 +86,7 @@ def row_label(cells: int, delta_t: float, modulus: str, rheology: str) -> str:
     return f"{rheology}_{cells}cells_dt{delta_t:g}_E{modulus}"
 
 
-def late_rate(discharge: Discharge, scene: Scene, late: float) -> float:
+def late_rate(discharge: Discharge, late: float) -> float:
     """The mean of W over the last `late` seconds of the run [kg/(m s)]."""
     window = discharge.times >= discharge.times[-1] - late
     return float(discharge.rate[window].mean())
@@ -111,7 +111,7 @@ def measure(scene: Scene, case: Path, late: float) -> tuple[dict[str, Any], Disc
         return {**row, **run_cost(case, note)}, None
     discharge = read_discharge(case, scene)
     window = report.window
-    late_w = late_rate(discharge, scene, late)
+    late_w = late_rate(discharge, late)
     row |= {
         "youngs_modulus": report.scene.material.youngs_modulus,
         "floor_over_weight": report.fill.base_ratio,

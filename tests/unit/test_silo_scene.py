@@ -9,10 +9,23 @@ import numpy as np
 import pytest
 
 from compliant_spheres.scenes import scene_from_dict
-from compliant_spheres.scenes.kinds.silo_discharge.case import block_mesh_dict, initial_alpha, silo_mesh
+from compliant_spheres.scenes.kinds.silo_discharge.case import (
+    GAS_PRESSURE,
+    atmosphere_pressures,
+    block_mesh_dict,
+    initial_alpha,
+    initial_pressure,
+    silo_mesh,
+)
 from compliant_spheres.scenes.kinds.silo_discharge.laws import fit_beverloo
-from compliant_spheres.scenes.kinds.silo_discharge.measure import Discharge, running_mean, steady_window
-from compliant_spheres.scenes.kinds.silo_discharge.orifice_sweep import orifice_scene
+from compliant_spheres.scenes.kinds.silo_discharge.measure import (
+    Discharge,
+    fill_cells,
+    floor_viscous_stress,
+    running_mean,
+    steady_window,
+)
+from compliant_spheres.scenes.kinds.silo_discharge.orifice_sweep import orifice_scene, similar_scene
 from compliant_spheres.scenes.kinds.static_bed import fluid_density, integrate_down
 
 pytestmark = pytest.mark.unit
@@ -132,12 +145,6 @@ def test_the_sweep_keeps_the_cells_and_rounds_the_orifice() -> None:
 def test_the_initial_fluid_pressure_is_hydrostatic_down_to_the_outlet() -> None:
     """0/p: the atmosphere's pressure half a cell above the top row's centres, and the outlet's
     pressure (atmosphere_pressures) half a cell below the collector's bottom row: one column."""
-    from compliant_spheres.scenes.kinds.silo_discharge.case import (
-        GAS_PRESSURE,
-        atmosphere_pressures,
-        initial_pressure,
-    )
-
     scene = scene_with("flow", headroom=0.0)
     mesh = silo_mesh(scene)
     _, y = mesh.centres()
@@ -152,8 +159,6 @@ def test_the_initial_fluid_pressure_is_hydrostatic_down_to_the_outlet() -> None:
 def test_the_floors_viscous_normal_stress_of_a_creeping_row() -> None:
     """A bottom row creeping down uniformly at v: ρp φ ν (2 − 2/3) v/(Δ/2), negative (compressive
     on the floor: the measure subtracts it, so the floor's load grows)."""
-    from compliant_spheres.scenes.kinds.silo_discharge.measure import fill_cells, floor_viscous_stress
-
     scene = scene_with("flow", headroom=0.0)
     mesh = silo_mesh(scene)
     _, y = mesh.centres()
@@ -171,8 +176,6 @@ def test_a_similar_sweep_point_is_the_base_silo_scaled_with_the_orifice() -> Non
     """silo-sweep --similar: the same cells across D and the same mesh, the silo, fill and collector
     in D, the time step in proportion to D, and the discharge's duration in (D/g)^½ rounded up to
     whole write intervals."""
-    from compliant_spheres.scenes.kinds.silo_discharge.orifice_sweep import similar_scene
-
     base = scene_from_dict(SCENE)
     point = similar_scene(base, 0.04)
     assert point.mesh.cells_across == base.mesh.cells_across
