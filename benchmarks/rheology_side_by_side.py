@@ -65,7 +65,7 @@ from compliant_spheres.scenes import Scene, scene_from_dict
 from compliant_spheres.scenes.kinds.column_collapse.aspect_sweep import aspect_scene
 from compliant_spheres.scenes.kinds.column_collapse.laws import distance_to_laws, laws_of
 from compliant_spheres.scenes.kinds.inclined_chute.case import reference_profile
-from compliant_spheres.scenes.kinds.silo_discharge.laws import bulk_fraction
+from compliant_spheres.scenes.kinds.silo_discharge.laws import beverloo_coefficient
 from compliant_spheres.scenes.scene_file import CASE_SCENE, scene_to_toml
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
@@ -731,10 +731,7 @@ def silo_row(name: str, scene: Scene, case: Path, report: Any, note: str) -> dic
         base_over_weight=report.fill.base_ratio,
         W_kg_m_s=window.rate if window else math.nan,
         window=f"{window.start:.2f}–{window.end:.2f} s" if window else "none",
-        C=window.rate
-        / (bulk_fraction(scene) * scene.material.rho_p * math.sqrt(scene.flow.g) * scene.flow.orifice**1.5)
-        if window
-        else math.nan,
+        C=beverloo_coefficient(window.rate, scene) if window else math.nan,
         W_over_beverloo=window.rate / report.beverloo() if window else math.nan,
         fastest_over_free_fall=report.jet.speed_max / report.free_fall_speed,
         check="pass" if report.passed else "FAIL",

@@ -40,12 +40,14 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
-from rheology_side_by_side import read_toml, run_cost, run_or_reuse, write_csv
+from rheology_side_by_side import parse_row, read_toml, run_cost, run_or_reuse, write_csv
 
+from compliant_spheres.commands.arguments import floats
 from compliant_spheres.scenes import Scene, load_scene, scene_from_dict
-from compliant_spheres.scenes.kinds.silo_discharge.laws import bulk_fraction
+from compliant_spheres.scenes.kinds.silo_discharge.laws import beverloo_coefficient
 from compliant_spheres.scenes.kinds.silo_discharge.measure import (
     Discharge,
+    fill_height,
     read_discharge,
     running_mean,
 )
@@ -57,11 +59,14 @@ MU_I = {"effects": "all", "rheology": "muI"}  # the twin's defaults: μs 0.32, �
 MU_I_MODULUS = 2.5e7  # Pa: docs/validation.md "The silo"'s μ(I) rows
 
 
-def floats(text: str) -> list[float]:
-    """A comma-separated list of positive numbers, or a ValueError naming it."""
-    values = [float(item) for item in text.split(",") if item.strip()]
+def positive_list(text: str, option: str) -> list[float]:
+    """A comma-separated list of numbers > 0, or a ValueError naming the option."""
+    try:
+        values = floats(text)
+    except ValueError:
+        values = []
     if not values or not all(value > 0.0 and math.isfinite(value) for value in values):
-        raise ValueError(f"{text!r}: admissible: a comma-separated list of numbers > 0")
+        raise ValueError(f"{option} {text!r} is out of range; admissible: comma-separated numbers > 0")
     return values
 
 
@@ -92,12 +97,6 @@ def late_rate(discharge: Discharge, late: float) -> float:
     return float(discharge.rate[window].mean())
 
 
-def beverloo_c(rate: float, scene: Scene) -> float:
-    """C = W/(ρb √g D^1.5), ρb = φc ρp (the kind's bulk density)."""
-    rho_b = bulk_fraction(scene) * scene.material.rho_p
-    return rate / (rho_b * math.sqrt(scene.flow.g) * scene.flow.orifice**1.5)
-
-
 def measure(scene: Scene, case: Path, late: float) -> tuple[dict[str, Any], Discharge | None]:
     """One row: run or reuse the case, then its figures and cost."""
     report, note = run_or_reuse(scene, case, case.name)
@@ -117,19 +116,13 @@ def measure(scene: Scene, case: Path, late: float) -> tuple[dict[str, Any], Disc
         "floor_over_weight": report.fill.base_ratio,
         "steady_w": window.rate if window else math.nan,
         "steady_window": f"{window.start:.3f}-{window.end:.3f}" if window else "none",
-        "steady_c": beverloo_c(window.rate, scene) if window else math.nan,
+        "steady_c": beverloo_coefficient(window.rate, scene) if window else math.nan,
         "late_w": late_w,
-        "late_c": beverloo_c(late_w, scene),
-        "fill_height_end_D": fill_height_at_end(discharge, scene),
+        "late_c": beverloo_coefficient(late_w, scene),
+        "fill_height_end_D": fill_height(discharge.fill_volumes[-1], scene) / scene.flow.orifice,
         "check": "passed" if report.passed else "failed",
     }
     return {**row, **run_cost(case, note)}, discharge
-
-
-def fill_height_at_end(discharge: Discharge, scene: Scene) -> float:
-    """The fill's mean height at the run's last written time, in orifice widths."""
-    area = discharge.fill_volumes[-1] / bulk_fraction(scene)
-    return area / scene.flow.silo_width / scene.flow.orifice
 
 
 def markdown(rows: list[dict]) -> str:
@@ -197,11 +190,11 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("--out", type=Path, default=ROOT / "results/benchmarks/silo_convergence")
     args = parser.parse_args(argv)
     try:
-        cells = [int(value) for value in floats(args.cells)]
-        steps = floats(args.delta_t)
-        moduli = (
-            ["plan"] if args.youngs_modulus == "plan" else [f"{v:g}" for v in floats(args.youngs_modulus)]
-        )
+        cells = [int(value) for value in positive_list(args.cells, "--cells")]
+        steps = positive_list(args.delta_t, "--delta-t")
+        moduli = ["plan"]
+        if args.youngs_modulus != "plan":
+            moduli = [f"{v:g}" for v in positive_list(args.youngs_modulus, "--youngs-modulus")]
         if not args.late < args.end_time - 0.02:
             raise ValueError(f"--late {args.late} is out of range; admissible: < --end-time − 0.02")
     except ValueError as error:
@@ -226,18 +219,9 @@ def merged(path: Path, rows: list[dict]) -> list[dict]:
     if path.is_file():
         with path.open(newline="") as handle:
             for row in csv.DictReader(handle):
-                earlier[row["case"]] = {key: typed(value) for key, value in row.items()}
+                earlier[row["case"]] = parse_row(row)
     earlier |= {row["case"]: row for row in rows}
     return sorted(earlier.values(), key=lambda r: (r["rheology"], r["cells_across"], -r["delta_t"]))
-
-
-def typed(value: str) -> Any:
-    """A CSV cell as a number where it is one."""
-    try:
-        number = float(value)
-    except ValueError:
-        return value
-    return int(number) if number.is_integer() and "." not in value and "e" not in value else number
 
 
 def case_discharges(rows: list[dict], out: Path) -> tuple[list[Discharge | None], list[Scene]]:

@@ -17,7 +17,12 @@ from compliant_spheres.scenes.kinds.silo_discharge.case import (
     initial_pressure,
     silo_mesh,
 )
-from compliant_spheres.scenes.kinds.silo_discharge.laws import fit_beverloo
+from compliant_spheres.scenes.kinds.silo_discharge.laws import (
+    PUBLISHED,
+    beverloo_coefficient,
+    beverloo_rate,
+    fit_beverloo,
+)
 from compliant_spheres.scenes.kinds.silo_discharge.measure import (
     Discharge,
     fill_cells,
@@ -189,3 +194,12 @@ def test_a_similar_sweep_point_is_the_base_silo_scaled_with_the_orifice() -> Non
     assert point.numerics.delta_t == pytest.approx(2.0 * base.numerics.delta_t)
     with pytest.raises(ValueError, match="--width"):
         similar_scene(base, 0.0)
+
+
+def test_beverloos_coefficient_of_the_published_k0_rate_is_its_c() -> None:
+    """C = W/(ρb √g D^1.5) of the W that Staron et al. 2012's row (k = 0) predicts is that row's C."""
+    scene = scene_from_dict(SCENE)
+    row = "Staron 2012, mu(I) continuum"
+    assert PUBLISHED[row].k == 0.0
+    coefficient = beverloo_coefficient(beverloo_rate(scene, row), scene)
+    assert coefficient == pytest.approx(PUBLISHED[row].C, rel=1e-12)

@@ -61,6 +61,13 @@ def beverloo_rate(scene: Scene, row: str = REFERENCE) -> float:
     return c.C * rho_b * math.sqrt(scene.flow.g) * opening**c.exponent
 
 
+def beverloo_coefficient(rate: float, scene: Scene) -> float:
+    """C = W/(ρb √g D^1.5): the module's 2-D law (Beverloo et al. 1961) with k = 0 and exponent 3/2,
+    solved for C at a measured W [kg/(m s)]."""
+    rho_b = bulk_fraction(scene) * scene.material.rho_p
+    return rate / (rho_b * math.sqrt(scene.flow.g) * scene.flow.orifice**1.5)
+
+
 class BeverlooFit(NamedTuple):
     """C, k, the exponent fitted to W(D), and the fit's largest relative residual."""
 

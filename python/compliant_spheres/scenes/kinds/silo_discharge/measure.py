@@ -13,7 +13,8 @@ the orifice, its steady window, and the particles' volume balance.
   against the fill's buoyant weight per unit width, (ρp − ρf) g V_fill/width (frictionless walls:
   the floor carries it all). The normal stress is p extrapolated from the bottom row of cells to the
   floor, p + (ρp − ρf) φ g Δ/2, less the particles' viscous normal stress there,
-  ρp φ ν (2 ∂v/∂y − (2/3) ∇·u) (the stress twoPhaseEulerFoam applies, −αρν dev(2D);
+  ρp φ ν (2 ∂v/∂y − (2/3) ∇·u) (MODEL.md's ν = s/(ρp φ u') with no bulk viscosity, λ = 0, as
+  twoPhaseEulerFoam applies it, −αρν dev(2D);
   ∂v/∂y = v/(Δ/2) to the floor, where v = 0): a fill at rest still creeps at ~1e-7 m/s as its
   contacts settle, and at the viscosity cap (nuMax 1e3 m²/s) that creep carries 5–15 % of a glass
   fill's weight (docs/hard-cases.md section 8).
@@ -217,7 +218,13 @@ def steady_window(discharge: Discharge, scene: Scene, band: float = BAND) -> Ste
     i, j = best
     mean = float(w[i : j + 1].mean())
     spread = float((w[i : j + 1].max() - w[i : j + 1].min()) / (2.0 * mean))  # ± about the mean
-    mesh = silo_mesh(scene)
     volume_end = float(np.interp(grid[j], discharge.balance_times, discharge.fill_volumes))
+    return SteadyWindow(float(grid[i]), float(grid[j]), mean, spread, fill_height(volume_end, scene))
+
+
+def fill_height(volume: float, scene: Scene) -> float:
+    """The fill's mean height [m] for a particle volume per unit depth [m²]: at its initial densest φ
+    across the silo's width."""
+    mesh = silo_mesh(scene)
     phi = float(initial_alpha(scene, mesh)[fill_cells(mesh)].max())
-    return SteadyWindow(float(grid[i]), float(grid[j]), mean, spread, volume_end / (phi * mesh.width))
+    return volume / (phi * mesh.width)
