@@ -4,7 +4,9 @@
 The tutorial's silo (tutorials/siloDischarge/scene.toml: 120 × 120 mm of 1 mm glass beads, a 20 mm
 slot, the planner's effects and stiffness) with one setting changed per row:
 `[mesh] cells_across` (cells across the orifice), `[numerics] delta_t`, and `[material]
-youngs_modulus` with the planner's stiffness off (glass's own E); and optionally the μ(I) twin on the
+youngs_modulus` with the planner's stiffness off (glass's own E); `--effects` sets [model] effects
+(the tutorial's plan runs all five and conduction; `--effects all` the five local ones, a row named
+compliantSpheres, against compliantSpheres+conduction); and optionally the μ(I) twin on the
 same contact network (`--rheology muI`: μs 0.32, Δμ 0.28, I0 0.4, E = 25 MPa, as docs/validation.md
 "The silo"). Each run goes on to --end-time after the opening, so that W has time to settle while the
 fill is still high.
@@ -15,7 +17,8 @@ the steady window is too short for the check; read it with the fill's height at 
 D), Beverloo's C = W/(ρb √g D^1.5) of both, and the solver's CPU.
 
     nice -n 5 .venv/bin/python benchmarks/silo_convergence.py [--cells 5,10,15,20] [--delta-t 1e-4]
-        [--youngs-modulus plan] [--rheology compliantSpheres] [--end-time 0.52] [--out DIR]
+        [--youngs-modulus plan] [--rheology compliantSpheres] [--effects all+conduction]
+        [--end-time 0.52] [--out DIR]
 
 Every combination of the lists runs; the tables keep the rows of earlier invocations (by case
 folder), so rows with another --end-time or rheology join them. Resumable like
@@ -43,6 +46,7 @@ sys.path.insert(0, str(Path(__file__).resolve().parent))
 from rheology_side_by_side import parse_row, read_toml, run_cost, run_or_reuse, write_csv
 
 from compliant_spheres.commands.arguments import floats
+from compliant_spheres.model import Effects
 from compliant_spheres.scenes import Scene, load_scene, scene_from_dict
 from compliant_spheres.scenes.kinds.silo_discharge.laws import beverloo_coefficient
 from compliant_spheres.scenes.kinds.silo_discharge.measure import (
@@ -70,9 +74,13 @@ def positive_list(text: str, option: str) -> list[float]:
     return values
 
 
-def row_scene(raw: dict, cells: int, delta_t: float, modulus: str, rheology: str, end_time: float) -> Scene:
-    """The tutorial's scene with one row's settings."""
+def row_scene(
+    raw: dict, cells: int, delta_t: float, modulus: str, rheology: str, end_time: float, effects: str | None
+) -> Scene:
+    """The tutorial's scene with one row's settings (effects: compliantSpheres's, None: the scene's)."""
     table = {section: dict(values) for section, values in raw.items()}
+    if effects is not None:
+        table["model"] = {**table["model"], "effects": effects}
     table["mesh"]["cells_across"] = cells
     table["numerics"]["delta_t"] = delta_t
     table["numerics"]["end_time"] = end_time
@@ -86,9 +94,15 @@ def row_scene(raw: dict, cells: int, delta_t: float, modulus: str, rheology: str
     return scene_from_dict(table)
 
 
-def row_label(cells: int, delta_t: float, modulus: str, rheology: str) -> str:
+def row_rheology(scene: Scene) -> str:
+    """The table's name of a row's model: the rheology, and +conduction when T is transported."""
+    conduction = Effects.parse(scene.model.effects).conduction
+    return scene.model.rheology + ("+conduction" if conduction else "")
+
+
+def row_label(cells: int, delta_t: float, modulus: str, scene: Scene) -> str:
     """The row's case folder under --out."""
-    return f"{rheology}_{cells}cells_dt{delta_t:g}_E{modulus}"
+    return f"{row_rheology(scene).replace('+', '_')}_{cells}cells_dt{delta_t:g}_E{modulus}"
 
 
 def late_rate(discharge: Discharge, late: float) -> float:
@@ -104,7 +118,7 @@ def measure(scene: Scene, case: Path, late: float) -> tuple[dict[str, Any], Disc
         "case": case.name,
         "cells_across": scene.mesh.cells_across,
         "delta_t": scene.numerics.delta_t,
-        "rheology": scene.model.rheology,
+        "rheology": row_rheology(scene),
     }
     if report is None:
         return {**row, **run_cost(case, note)}, None
@@ -183,6 +197,10 @@ def main(argv: list[str] | None = None) -> int:
     )
     parser.add_argument("--rheology", default="compliantSpheres", choices=("compliantSpheres", "muI"))
     parser.add_argument(
+        "--effects",
+        help="compliantSpheres's [model] effects (default: the scene's; the tutorial's plan: all+conduction)",
+    )
+    parser.add_argument(
         "--end-time", type=float, default=0.52, help="s, the run's end (the fill opens at 0.02)"
     )
     parser.add_argument("--late", type=float, default=0.1, help="s, the late W's averaging window")
@@ -203,8 +221,8 @@ def main(argv: list[str] | None = None) -> int:
     args.out.mkdir(parents=True, exist_ok=True)
     rows = []
     for n, dt, modulus in itertools.product(cells, steps, moduli):
-        scene = row_scene(raw, n, dt, modulus, args.rheology, args.end_time)
-        rows.append(measure(scene, args.out / row_label(n, dt, modulus, args.rheology), args.late)[0])
+        scene = row_scene(raw, n, dt, modulus, args.rheology, args.end_time, args.effects)
+        rows.append(measure(scene, args.out / row_label(n, dt, modulus, scene), args.late)[0])
     rows = merged(args.out / "silo_convergence.csv", rows)
     write_csv(args.out / "silo_convergence.csv", rows)
     (args.out / "silo_convergence.md").write_text(markdown(rows))

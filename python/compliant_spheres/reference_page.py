@@ -254,6 +254,8 @@ def dataclass_keys(section: str, cls: type) -> list[Key]:
     comments = field_comments(cls)
     keys = []
     for item in dataclasses.fields(cls):
+        if not item.metadata.get("key", True):  # a field the table does not have (PlanSpec.length_origin)
+            continue
         if item.default is not MISSING:
             default = toml_value(item.default)
         elif item.default_factory is not MISSING:
@@ -331,7 +333,8 @@ def scene_sections() -> str:
     """Every scene section and key, the [flow] of each kind."""
     if {key.name for key in MATERIAL} != set(MATERIAL_KEYS):
         raise RuntimeError("reference_page.MATERIAL and scenes.schema.MATERIAL_KEYS differ")
-    if {item.name for item in dataclasses.fields(PlanSpec)} != set(PLAN_KEYS):
+    plan_fields = {item.name for item in dataclasses.fields(PlanSpec) if item.metadata.get("key", True)}
+    if plan_fields != set(PLAN_KEYS):
         raise RuntimeError("model.planner.PlanSpec's fields and PLAN_KEYS differ")
     scene_keys = [
         Key("name", "the file's name without .toml", "", MEANINGS["scene.name"]),

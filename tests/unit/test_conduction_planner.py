@@ -6,6 +6,8 @@ import json
 import math
 import subprocess
 import sys
+import tomllib
+from dataclasses import replace
 from pathlib import Path
 
 import pytest
@@ -168,3 +170,30 @@ def test_plan_command_reports_conduction(tmp_path: Path, project_root: Path) -> 
     original = project_root / "tutorials" / "fluidisedBed" / "scene.toml"
     done = subprocess.run([*COMMAND, "plan", str(original), "--json"], capture_output=True, text=True)
     assert json.loads(done.stdout)["conduction"] is None
+
+
+def test_a_silo_takes_its_orifice_as_the_plan_length(project_root: Path) -> None:
+    """A silo's [plan] without length is judged against its orifice (SceneKind.flow_length): the
+    planner then calls for conduction (issue 32: a local T holds a hot zone in the converging flow);
+    a [plan] length of the scene's own wins, and the case's copy carries only the scene's."""
+    from compliant_spheres.scenes import scene_from_dict
+    from compliant_spheres.scenes.scene_file import scene_to_toml
+
+    raw = tomllib.loads((project_root / "tutorials" / "siloDischarge" / "scene.toml").read_text())
+    assert raw["model"]["effects"] == "plan" and "length" not in raw["plan"]
+    scene = scene_from_dict(raw)
+    assert scene.plan.length == raw["flow"]["orifice"] == 0.02
+    assert scene.plan.length_origin == "the scene kind's length (flow.orifice, the converging flow's width D)"
+    assert scene.model.effects == "all+conduction"
+    copy = tomllib.loads(scene_to_toml(scene))
+    assert "length" not in copy["plan"] and scene_from_dict(copy) == scene
+    verdict = plan_effects(scene.grains, replace(scene.plan, points=5)).conduction
+    assert verdict.needed and verdict.length == 0.02
+    assert "compared with the scene kind's length (flow.orifice" in format_plan(
+        plan_effects(scene.grains, replace(scene.plan, points=5))
+    )
+    # a length of the scene's own: λ is at most 29 σ here, so 20 m needs no conduction (3.2 λ/h < 0.01)
+    raw["plan"] = {**raw["plan"], "length": 20.0}
+    own = scene_from_dict(raw)
+    assert own.plan.length == 20.0 and own.plan.length_origin == "[plan] length"
+    assert own.model.effects == "all" and tomllib.loads(scene_to_toml(own))["plan"]["length"] == 20.0

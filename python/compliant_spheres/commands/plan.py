@@ -138,6 +138,7 @@ def conduction_to_json(verdict) -> dict | None:
         "shear_rate": verdict.shear_rate,
         "length": verdict.length,
         "length_sigma": verdict.length / verdict.sigma,
+        "length_origin": verdict.length_origin,
         "error": verdict.error,
         "tolerance": verdict.tolerance,
         "quantity": CONDUCTION_QUANTITY,

@@ -12,7 +12,8 @@ and T its user accepts:
     pressure = [1.0, 1e3]     # optional [Pa]: what dense regions carry, for `stiffness = "plan"`
                               # (model/stiffness.py: the softest numerical E within tolerance)
     length = 0.01             # optional [m]: the smallest distance of the flow to walls or free
-                              # surface (a chute's depth), for the verdict on conduction
+                              # surface (a chute's depth), for the verdict on conduction; a kind
+                              # that knows it (a chute's depth, a silo's orifice) gives it by default
 
 The full model (all five effects, MODEL.md "The effects") is the truth. Every admissible subset
 of effects (contactNetwork only with compliance: 24 of the 32) is evaluated with the Python
@@ -27,13 +28,14 @@ subsets it is cheaper than being clever, and unlike greedy removal it cannot mis
 because of the order in which effects were tried. The table also shows, for each effect, the
 error of dropping it alone from the full model, and why it was kept or dropped.
 
-Conduction of fluctuation energy (issue 30) is judged apart, because neither `Effects` nor the
-OpenFOAM library has it yet: with `length` in [plan], `judge_conduction` compares the largest
-conduction length λ = (M σ L/(3(1−ε²)))^½ over the plan's states (model/conductivity.py) with that
-length h, estimates the relative error of leaving conduction out as CONDUCTION_ERROR_PER_LENGTH λ/h
-(measured with the 1-D chute with conduction against the local model: docs/model-notes.md
-"Conduction", "Planner") and says whether it is needed against the T tolerance. The verdict is
-`Plan.conduction`; it changes neither the chosen effects nor anything else the plan says.
+Conduction of fluctuation energy (issue 30) is judged apart, because it is not a term of the local
+balances the grid measures: with `length` in [plan] (or, without it, the scene kind's flow length:
+a chute's depth, a silo's orifice), `judge_conduction` compares the largest conduction length
+λ = (M σ L/(3(1−ε²)))^½ over the plan's states (model/conductivity.py) with that length h, estimates
+the relative error of leaving conduction out as CONDUCTION_ERROR_PER_LENGTH λ/h (measured with the
+1-D chute with conduction against the local model: docs/model-notes.md "Conduction", "Planner") and
+says whether it is needed against the T tolerance. The verdict is `Plan.conduction`; when it is
+needed, `Plan.effects` (what `effects = "plan"` runs) carries +conduction on top of the chosen set.
 """
 
 from __future__ import annotations
@@ -55,6 +57,7 @@ PLAN_KEYS = ("phi", "shear_rate", "div_u", "tolerance", "points", "pressure", "l
 # benchmarks/conduction_error.py for glass beads at θ = 24–29°, h = 5–40 σ (docs/model-notes.md
 # "Conduction", "Planner"). It is largest at the shallowest angles, near the model's stopping angle.
 CONDUCTION_ERROR_PER_LENGTH = 3.2
+PLAN_LENGTH = "[plan] length"  # PlanSpec.length_origin of a length the [plan] table gives
 CONDUCTION_QUANTITY = "T"  # the tolerance conduction is judged against: it is the T equation's term
 
 
@@ -68,7 +71,11 @@ class PlanSpec:
     tolerance: dict[str, float] = field(default_factory=lambda: dict.fromkeys(QUANTITIES, 0.01), hash=False)
     points: int = 25
     pressure: tuple[float, float] | None = None  # Pa; the stiffness planner's range (model/stiffness.py)
-    length: float | None = None  # m; the smallest distance to walls/free surface (conduction's verdict)
+    # m; the smallest distance to walls/free surface (conduction's verdict);
+    length: float | None = None  # unset: the kind's (flow_length: a chute's depth, a silo's orifice)
+    # where the length comes from: the [plan] table, or the scene kind's own (SceneKind.flow_length);
+    # not a key of the table
+    length_origin: str = field(default=PLAN_LENGTH, compare=False, metadata={"key": False})
 
     def grid(self) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
         """The states (φ, u', ∇·u) the planner evaluates: a tensor grid over the three ranges."""
@@ -94,7 +101,7 @@ class PlanSpec:
         }
         if self.pressure is not None:
             table["pressure"] = list(self.pressure)
-        if self.length is not None:
+        if self.length is not None and self.length_origin == PLAN_LENGTH:  # a kind's is derived again
             table["length"] = self.length
         return table
 
@@ -237,6 +244,7 @@ class ConductionVerdict:
     error: float  # the estimated relative error of leaving conduction out
     tolerance: float  # the [plan] tolerance on T
     why: str
+    length_origin: str = PLAN_LENGTH  # PlanSpec.length_origin
 
 
 @dataclass(frozen=True)
@@ -332,6 +340,7 @@ class Planner:
             self.material.sigma,
             float(phi[k]),
             float(rate[k]),
+            spec.length_origin,
         )
 
     @staticmethod
@@ -372,6 +381,7 @@ def judge_conduction(
     sigma: float,
     phi: float = math.nan,
     shear_rate: float = math.nan,
+    length_origin: str = PLAN_LENGTH,
 ) -> ConductionVerdict:
     """Needed when the estimated error CONDUCTION_ERROR_PER_LENGTH λ/h exceeds the T tolerance."""
     error = float(conduction_error(conduction_length, length))
@@ -385,7 +395,9 @@ def judge_conduction(
         f"{thickness}: error ~ {c:g} lambda/length = {c:g} x {conduction_length / length:.3g} = "
         f"{error:.3g} {'>' if needed else '<='} tolerance {tolerance:g}"
     )
-    return ConductionVerdict(needed, conduction_length, sigma, phi, shear_rate, length, error, tolerance, why)
+    return ConductionVerdict(
+        needed, conduction_length, sigma, phi, shear_rate, length, error, tolerance, why, length_origin
+    )
 
 
 def plan_effects(
@@ -445,8 +457,8 @@ def format_conduction(verdict: ConductionVerdict | None) -> str:
         f"{verdict.error:.3g} {relation} tolerance {verdict.tolerance:g} on {CONDUCTION_QUANTITY})",
         f"  conduction length lambda = {lam:.3g} m = {lam / sigma:.3g} sigma (the largest over the plan's "
         f"states, at phi {verdict.phi:.4g}, u' {verdict.shear_rate:.3g} 1/s)",
-        f"  compared with [plan] length = {verdict.length:.3g} m = {verdict.length / sigma:.3g} sigma (the "
-        "smallest distance of the flow to walls or free surface)",
+        f"  compared with {verdict.length_origin} = {verdict.length:.3g} m = {verdict.length / sigma:.3g} "
+        "sigma (the smallest distance of the flow to walls or free surface)",
         f"  why: {verdict.why}",
         f"  the estimate {CONDUCTION_ERROR_PER_LENGTH:g} lambda/length: measured on glass-bead chutes at "
         "24-29 deg (benchmarks/conduction_error.py); closer to the stopping angle the error is larger, "

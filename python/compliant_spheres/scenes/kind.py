@@ -48,6 +48,9 @@ class SceneKind:
     validate: Callable[[Scene], None] | None = None  # checks across sections (ValueError naming the key)
     cell_size: Callable[[Scene], float] | None = None  # the smallest cell's size [m] (elastic time step)
     conduction: bool = False  # its case writer writes 0/Theta.particles (T's boundary conditions, issue 30)
+    # the flow's smallest width [m] and what it is (a chute's depth, a silo's orifice): the [plan]
+    # length of conduction's verdict when the scene's [plan] gives none (model/planner.py)
+    flow_length: Callable[[Scene], tuple[float, str]] | None = None
     # (case, scene, progress, mesh) -> RunRecord: a kind whose run has stages of its own (the silo
     # opens its orifice mid-run); None: openfoam.run.run_case (mesh, solve to end_time)
     run: Callable[..., RunRecord] | None = None

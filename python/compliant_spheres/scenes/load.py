@@ -35,7 +35,7 @@ def scene_from_dict(raw: dict[str, Any], default_name: str = "scene") -> Scene:
     material = material_from_table(raw, parts["flow"].shear_rate)
     plan = plan_from_table(raw["plan"]) if "plan" in raw else None
     name = check_name(header.get("name", default_name))
-    scene = Scene(name=name, kind=kind.name, material=material, plan=plan, **parts)
+    scene = _kind_plan_length(Scene(name=name, kind=kind.name, material=material, plan=plan, **parts), kind)
     try:
         for key in ("effects", "stiffness"):  # planners that do not plan for the rheology: named
             check_planned(scene.model.rheology, key, getattr(scene.model, key))
@@ -57,6 +57,16 @@ def scene_from_dict(raw: dict[str, Any], default_name: str = "scene") -> Scene:
     if kind.validate is not None:
         kind.validate(scene)
     return scene
+
+
+def _kind_plan_length(scene: Scene, kind: SceneKind) -> Scene:
+    """[plan] without a length takes the kind's flow length (SceneKind.flow_length), so that the
+    planner judges conduction where the kind knows how thin its flow is (a silo's orifice)."""
+    if scene.plan is None or scene.plan.length is not None or kind.flow_length is None:
+        return scene
+    length, what = kind.flow_length(scene)
+    plan = replace(scene.plan, length=length, length_origin=f"the scene kind's length ({what})")
+    return replace(scene, plan=plan)
 
 
 def _resolve_planned_effects(scene: Scene) -> Scene:

@@ -13,4 +13,5 @@ KIND = SceneKind(
     default_tolerance=TOLERANCE,
     cell_size=lambda scene: scene.flow.height / scene.mesh.cells_across,
     conduction=True,
+    flow_length=lambda scene: (scene.flow.depth, "flow.depth, the layer's depth"),
 )

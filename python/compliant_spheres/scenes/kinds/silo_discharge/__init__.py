@@ -17,4 +17,5 @@ KIND = SceneKind(
     cell_size=lambda scene: scene.flow.orifice / scene.mesh.cells_across,
     run=run_silo,
     conduction=True,
+    flow_length=lambda scene: (scene.flow.orifice, "flow.orifice, the converging flow's width D"),
 )
