@@ -7,7 +7,6 @@ import math
 import subprocess
 import sys
 import tomllib
-from dataclasses import replace
 from pathlib import Path
 
 import pytest
@@ -181,17 +180,16 @@ def test_a_silo_takes_its_orifice_as_the_plan_length(project_root: Path) -> None
 
     raw = tomllib.loads((project_root / "tutorials" / "siloDischarge" / "scene.toml").read_text())
     assert raw["model"]["effects"] == "plan" and "length" not in raw["plan"]
+    raw["plan"]["points"] = 5  # the grid's ends, where λ is largest, are on any grid
     scene = scene_from_dict(raw)
     assert scene.plan.length == raw["flow"]["orifice"] == 0.02
     assert scene.plan.length_origin == "the scene kind's length (flow.orifice, the converging flow's width D)"
     assert scene.model.effects == "all+conduction"
     copy = tomllib.loads(scene_to_toml(scene))
     assert "length" not in copy["plan"] and scene_from_dict(copy) == scene
-    verdict = plan_effects(scene.grains, replace(scene.plan, points=5)).conduction
-    assert verdict.needed and verdict.length == 0.02
-    assert "compared with the scene kind's length (flow.orifice" in format_plan(
-        plan_effects(scene.grains, replace(scene.plan, points=5))
-    )
+    plan = plan_effects(scene.grains, scene.plan)
+    assert plan.conduction.needed and plan.conduction.length == 0.02
+    assert "compared with the scene kind's length (flow.orifice" in format_plan(plan)
     # a length of the scene's own: λ is at most 29 σ here, so 20 m needs no conduction (3.2 λ/h < 0.01)
     raw["plan"] = {**raw["plan"], "length": 20.0}
     own = scene_from_dict(raw)
