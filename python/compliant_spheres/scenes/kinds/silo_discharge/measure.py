@@ -110,7 +110,12 @@ def fill_at_rest(case: Path, scene: Scene) -> FillAtRest:
     gamma = buoyant_weight_density(scene)
     bottom = silo & (y < mesh.cell)
     viscous = floor_viscous_stress(fields.alpha, fields.U, fields.nut, mesh, bottom, scene.material.rho_p)
-    base = fields.p[bottom] + gamma * fields.alpha[bottom] * 0.5 * mesh.cell - viscous
+    # the floor's traction as the solver has it: p at the wall is its cell's (the particle pressure's
+    # flux has no gradient there), and the cell-centred creep of the wall cell, reconstructed from a
+    # wall face without a pressure force, carries the bottom half cell's weight (its viscous estimate
+    # is 0.94 of that weight at 5-20 cells; docs/hard-cases.md section 8). Adding the half cell's
+    # hydrostatic weight as well counted it twice: 1.0165, 1.0082, 1.0041 at 5, 10, 20 cells.
+    base = fields.p[bottom] - viscous
     weight = gamma * float(fields.alpha[silo].sum()) * mesh.cell**2 / mesh.width
     left, right = silo & (x < mesh.cell), silo & (x > mesh.width - mesh.cell)
     order = np.argsort(y[left])
