@@ -43,10 +43,13 @@ def silo(tmp_path_factory: pytest.TempPathFactory) -> tuple[Path, object]:
 
 
 def test_the_fill_carries_its_weight_before_opening(silo: tuple[Path, object]) -> None:
-    """The floor's mean pressure at fill_time within 5 % of the fill's buoyant weight per width."""
+    """The floor's mean load at fill_time within 5 % of the fill's buoyant weight per width (the
+    check); in fact within 0.1 % (0.9993), where counting the half cell below the floor cells'
+    centres besides their creep read 1 + Δx/(2H) = 1.031 (docs/hard-cases.md section 8)."""
     case, scene = silo
     report = check_silo(case, scene, None, 0.05)
     assert abs(report.fill.base_ratio - 1.0) < 0.05, report.table()
+    assert abs(report.fill.base_ratio - 1.0) < 1e-3, report.table()
 
 
 def test_the_orifice_opened_and_the_run_reached_its_end(silo: tuple[Path, object]) -> None:
