@@ -167,9 +167,15 @@ def markdown(rows: list[dict]) -> str:
     return head + "\n".join(lines) + "\n"
 
 
+LINE_STYLES = {"compliantSpheres": "-", "compliantSpheres+conduction": "--", "muI": ":"}
+
+
 def plot(rows: list[dict], discharges: list[Discharge | None], scenes: list[Scene], path: Path) -> None:
-    """W(t), its running mean over (D/g)^½, one line per row."""
-    fig, ax = plt.subplots(figsize=(7.5, 4.2))
+    """W(t), its running mean over (D/g)^½, one line per row: the style the model's, the colour the
+    mesh and step's."""
+    fig, ax = plt.subplots(figsize=(9.0, 5.2))
+    settings = sorted({(row["cells_across"], -row["delta_t"]) for row in rows})
+    colours = {key: plt.cm.tab10(i % 10) for i, key in enumerate(settings)}
     for row, discharge, scene in zip(rows, discharges, scenes, strict=True):
         if discharge is None:
             continue
@@ -178,10 +184,16 @@ def plot(rows: list[dict], discharges: list[Discharge | None], scenes: list[Scen
             f"{row['rheology']}, {row['cells_across']} cells, Δt {row['delta_t']:g} s, "
             f"E {row['youngs_modulus']:.2g} Pa"
         )
-        ax.plot(discharge.times, running_mean(discharge.times, discharge.rate, width), label=label)
+        ax.plot(
+            discharge.times,
+            running_mean(discharge.times, discharge.rate, width),
+            LINE_STYLES.get(row["rheology"], "-."),
+            color=colours[(row["cells_across"], -row["delta_t"])],
+            label=label,
+        )
     ax.set_xlabel("time since opening (s)")
     ax.set_ylabel("W (kg/(m s)), running mean over (D/g)^½")
-    ax.legend(fontsize=7)
+    ax.legend(fontsize=7, loc="upper left", bbox_to_anchor=(1.01, 1.0))
     fig.tight_layout()
     fig.savefig(path, dpi=110)
     plt.close(fig)
