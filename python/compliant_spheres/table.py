@@ -112,6 +112,8 @@ def format_value(value: object) -> str:
 
 def split_record(line: str) -> list[str] | None:
     """One CSV record's fields (RFC 4180 quotes within the line); None on an unterminated quote."""
+    if '"' not in line:  # no quotes: the fields are what lies between the commas (most tables)
+        return line.split(",")
     fields, field, quoted, i = [], [], False, 0
     while i < len(line):
         c = line[i]
