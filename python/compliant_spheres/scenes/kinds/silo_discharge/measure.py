@@ -11,8 +11,9 @@ the orifice, its steady window, and the particles' volume balance.
   against its initial volume less ∫Q dt up to that time.
 - Before opening: the fill's base pressure is the floor's normal stress, averaged over the floor,
   against the fill's buoyant weight per unit width, (ρp − ρf) g V_fill/width (frictionless walls:
-  the floor carries it all). The normal stress is p extrapolated from the bottom row of cells to the
-  floor, p + (ρp − ρf) φ g Δ/2, less the particles' viscous normal stress there,
+  the floor carries it all). The normal stress is the solver's traction on the floor: p in the
+  bottom row of cells (the particle pressure's flux has no gradient at a wall), less the particles'
+  viscous normal stress there,
   ρp φ ν (2 ∂v/∂y − (2/3) ∇·u) (MODEL.md's ν = s/(ρp φ u') with no bulk viscosity, λ = 0, as
   twoPhaseEulerFoam applies it, −αρν dev(2D);
   ∂v/∂y = v/(Δ/2) to the floor, where v = 0): a fill at rest still creeps at ~1e-7 m/s as its
