@@ -48,6 +48,7 @@ from .scenes.schema import (
     MAX_CELLS,
     MAX_COURANT,
     MAX_OUTER_CORRECTORS,
+    MOMENTUM_FORMS,
     PRESSURE_FLUXES,
     SECTIONS,
     STIFFNESS_CHOICES,
@@ -150,6 +151,7 @@ ADMISSIBLE: dict[str, Callable[[], str]] = {
     "numerics.max_courant": lambda: f"unset, or 0 < max_courant <= {MAX_COURANT:g}",
     "numerics.max_delta_t": lambda: "unset, or >= delta_t (with max_courant only)",
     "numerics.max_alpha_courant": lambda: "unset",
+    "numerics.momentum": lambda: "unset, " + ", ".join(MOMENTUM_FORMS),
     "parallel.ranks": lambda: "1..cells_across",
     "parallel.method": lambda: "unset, " + ", ".join(DECOMPOSITIONS),
     "parallel.hosts": lambda: (

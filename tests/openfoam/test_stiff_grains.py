@@ -209,6 +209,34 @@ def test_glass_plug_under_a_sheared_liquid(tmp_path: Path, foam_env: dict) -> No
     assert abs(depth - predicted) <= 3 * cell, (depth, predicted)
 
 
+@pytest.mark.parametrize("momentum", ["face", "cell"])
+def test_a_plug_at_the_planned_stiffness_carries_its_weight_in_the_face_form(
+    tmp_path: Path, foam_env: dict, momentum: str
+) -> None:
+    """The plug under a sheared liquid at the planner's E (6.5 MPa): in twoPhaseEulerFoam's face form
+    of the momentum balance (`[numerics] momentum = "face"`) the floor carries the bed's buoyant
+    weight within 5 % (measured 1.033 at 0.1 s, 1.018 at 0.3 s). Its cell form, the default, holds
+    2.2 times the weight: the jammed top's pressure coefficient interpolate(rAU × pPrime) and gravity's
+    interpolate(α rAU) differ there (docs/hard-cases.md section 8). Both keep the plug still."""
+    from compliant_spheres.scenes.kinds.sheared_bed.check import check_plug
+
+    raw = tomllib.loads((HARD_CASES / "glass_bed_under_sheared_liquid.toml").read_text())
+    raw["model"] = {**raw.get("model", {}), "stiffness": "plan"}
+    raw["plan"] = {"phi": [0.0, 0.64], "shear_rate": [0.01, 100.0], "pressure": [1.0, 150.0]}
+    raw["plan"]["tolerance"] = 0.01
+    raw["numerics"] = {**raw["numerics"], "end_time": 0.1, "write_interval": 0.1, "momentum": momentum}
+    scene = scene_from_dict(raw)
+    assert 5e6 < scene.material.youngs_modulus < 1e7
+    case = tmp_path / momentum
+    run_scene(scene, case)
+    report = check_plug(case, scene, read_fields(case, "0.1"))
+    assert report.passed, report.table()
+    if momentum == "face":
+        assert report.floor_load == pytest.approx(1.0, abs=0.05), report.table()
+    else:
+        assert report.floor_load > 1.5, report.table()  # measured 2.20: the defect the face form removes
+
+
 def fluidised_bed(
     tmp_path: Path, inlet: float, particle_model: str, planned: bool, end_time: float
 ) -> BedHistory:

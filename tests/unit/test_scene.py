@@ -51,6 +51,25 @@ def test_outer_correctors_reach_fv_solution() -> None:
             scene_from_dict({"material": material, "numerics": {"outer_correctors": bad}})
 
 
+def test_momentum_form_reaches_fv_solution() -> None:
+    """[numerics] momentum = "face" writes PIMPLE faceMomentum yes (twoPhaseEulerFoam's pUf); "cell"
+    or unset writes nothing (its pU, as before), and the scene's copy round-trips; other values are
+    refused by name with the admissible ones."""
+    from compliant_spheres.scenes.case_files import fv_solution
+
+    material = {"sigma": 1e-3, "rho_p": 2500.0, "e": 0.7, "mu": 0.5, "youngs_modulus": 6.3e10}
+    face = scene_from_dict({"material": material, "numerics": {"momentum": "face"}})
+    assert fv_solution(face.numerics)["PIMPLE"]["faceMomentum"] == "yes"
+    assert scene_from_dict(tomllib.loads(scene_to_toml(face))) == face
+    for numerics in ({"momentum": "cell"}, {}):
+        pimple = fv_solution(scene_from_dict({"material": material, "numerics": numerics}).numerics)["PIMPLE"]
+        assert "faceMomentum" not in pimple
+    assert "momentum" not in scene_to_toml(scene_from_dict({"material": material}))  # sweeps' hashes kept
+    for bad in ("faces", ""):
+        with pytest.raises(ValueError, match=r'numerics.momentum = .* admissible: unset, "cell", "face"'):
+            scene_from_dict({"material": material, "numerics": {"momentum": bad}})
+
+
 def test_adaptive_time_step_reaches_control_dict() -> None:
     """[numerics] max_courant writes OpenFOAM's adjustTimeStep with maxCo and maxDeltaT, the written
     times exact (adjustableRunTime); absent, a fixed step as before; bad values are named."""

@@ -319,6 +319,7 @@ def fv_solution(numerics: Numerics, max_iterations: int = 50) -> dict[str, Any]:
         ),
         "PIMPLE": {
             **outer_correctors(numerics),
+            **({"faceMomentum": "yes"} if numerics.momentum == "face" else {}),
             "nCorrectors": 1,
             "nNonOrthogonalCorrectors": 0,
             "pRefCell": 0,

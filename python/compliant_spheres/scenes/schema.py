@@ -97,6 +97,13 @@ class Numerics:
     max_delta_t: float | None = None
     # OpenFOAM's maxAlphaCo: refused by name, twoPhaseEulerFoam v1912 reads no α Courant number
     max_alpha_courant: float | None = None
+    # Where twoPhaseEulerFoam balances the phases' momentum: "cell" (its pU; unset means it) or "face"
+    # (PIMPLE faceMomentum yes, its pUf). In the cell form the face coefficient of the particle
+    # pressure is interpolate(rAU × pPrime) while gravity's is interpolate(α rAU); where the viscosity
+    # cap or the slope jumps between two cells (a jammed bed's top) they differ, and a bed at rest holds
+    # 1.6–2.7 times its weight. The face form takes one rAU per face for both and holds it within
+    # 1–3 % (docs/hard-cases.md section 8)
+    momentum: str | None = None
 
     @property
     def adaptive(self) -> bool:
@@ -441,6 +448,18 @@ def check_outer_correctors(numerics: Numerics) -> None:
 MAX_COURANT = 10.0  # OpenFOAM's PIMPLE runs above 1 with outer correctors; beyond 10 nothing here holds
 
 
+MOMENTUM_FORMS = ("cell", "face")
+
+
+def check_momentum(numerics: Numerics) -> None:
+    """momentum: unset or one of MOMENTUM_FORMS."""
+    if numerics.momentum is not None and numerics.momentum not in MOMENTUM_FORMS:
+        raise ValueError(
+            f"numerics.momentum = {numerics.momentum!r} is out of range; admissible: unset, "
+            + ", ".join(f'"{form}"' for form in MOMENTUM_FORMS)
+        )
+
+
 def check_adaptive_step(numerics: Numerics) -> None:
     """max_courant in (0, MAX_COURANT]; max_delta_t > 0, only with max_courant; no max_alpha_courant."""
     if numerics.max_alpha_courant is not None:
@@ -519,6 +538,7 @@ def check_ranges(fluid: Fluid, mesh: Mesh, numerics: Numerics, parallel: Paralle
             "admissible: 0 < value <= 1"
         )
     check_outer_correctors(numerics)
+    check_momentum(numerics)
     check_adaptive_step(numerics)
     positive("numerics.end_time", numerics.end_time)
     positive("numerics.write_interval", numerics.write_interval)

@@ -3,6 +3,10 @@
 Plug cells are those where ν reached ν_max (the yield stress is not exceeded: u' → 0); their
 speed must stay below `tolerance` of the top wall's. A bed sheared hard enough to have no plug
 passes (nothing to hold still); the summary says how many plug cells there were.
+
+The table also gives what the floor carries against the bed's buoyant weight (the bed's top is
+free, so it should carry exactly that): not part of the check, since the cell form of the solver's
+momentum misses it at a jammed top (docs/hard-cases.md section 8).
 """
 
 from __future__ import annotations
@@ -14,6 +18,7 @@ from typing import TYPE_CHECKING
 import numpy as np
 
 from ..couette import cell_centres_y
+from ..static_bed import fluid_density
 
 if TYPE_CHECKING:
     from ....openfoam.read import CaseFields
@@ -32,6 +37,7 @@ class PlugReport:
     plug_speed: float  # max |u| over the plug / wall speed (0 without a plug)
     top_speed: float  # u of the bed's top cell / wall speed
     tolerance: float
+    floor_load: float  # the floor's normal stress / the bed's buoyant weight (floor_load)
 
     @property
     def passed(self) -> bool:
@@ -52,7 +58,9 @@ class PlugReport:
             f"{self.case} at t = {self.time}: jammed plug under a sheared layer\n"
             f"  plug cells (nu = nu_max)       {self.plug_cells}\n"
             f"  max plug speed / wall speed    {self.plug_speed:.3e}   (tolerance {self.tolerance:g})\n"
-            f"  bed top cell / wall speed      {self.top_speed:.3f}\n" + ("PASS" if self.passed else "FAIL")
+            f"  bed top cell / wall speed      {self.top_speed:.3f}\n"
+            f"  floor load / buoyant weight    {self.floor_load:.4f}   (not checked)\n"
+            + ("PASS" if self.passed else "FAIL")
         )
 
 
@@ -63,4 +71,25 @@ def check_plug(case: Path, scene: Scene, fields: CaseFields, tolerance: float = 
     u, wall = fields.U[0], max(scene.flow.wall_velocity, 1e-300)
     plug_speed = float(np.abs(u[plug]).max() / wall) if plug.any() else 0.0
     top_speed = float(u[bed][-1] / wall)
-    return PlugReport(Path(case), fields.time, int(plug.sum()), plug_speed, top_speed, tolerance)
+    return PlugReport(
+        Path(case), fields.time, int(plug.sum()), plug_speed, top_speed, tolerance, floor_load(scene, fields)
+    )
+
+
+def floor_load(scene: Scene, fields: CaseFields) -> float:
+    """The floor's normal stress over the grains' buoyant weight per area: p in the bottom cell less
+    its viscous normal stress ρp φ ν (4/3) ∂v/∂y (v = 0 on the floor), the solver's traction there;
+    the weight is (ρp − ρf) g Σ φ Δy."""
+    cell = scene.flow.gap / scene.mesh.cells_across
+    order = np.argsort(cell_centres_y(scene))
+    bottom = order[0]
+    viscous = (
+        scene.material.rho_p
+        * fields.alpha[bottom]
+        * fields.nut[bottom]
+        * (4.0 / 3.0)
+        * fields.U[1][bottom]
+        / (0.5 * cell)
+    )
+    weight = (scene.material.rho_p - fluid_density(scene)) * scene.flow.g * fields.alpha.sum() * cell
+    return float((fields.p[bottom] - viscous) / weight)
