@@ -123,3 +123,33 @@ def test_fluidised_bed_case_takes_the_adaptive_step(tmp_path: Path, project_root
     assert controls["writeControl"] == "adjustableRunTime" and controls["deltaT"] == scene.numerics.delta_t
     fixed = ParsedParameterFile(str(prepare_case(scene, tmp_path / "fixed") / "system" / "controlDict"))
     assert fixed["adjustTimeStep"] in ("no", False) and fixed["writeControl"] == "runTime"
+
+
+def test_fluidised_bed_case_follows_the_scenes_numerics_and_decomposition(
+    tmp_path: Path, project_root: Path
+) -> None:
+    """The fluidisedBed kind edits Debian's example's own fvSolution and decomposeParDict with the
+    scene's `[numerics] momentum = "face"` (faceMomentum yes) and `[parallel] method` and the mesh's
+    split; without them the example's PIMPLE stays as Debian ships it."""
+    from PyFoam.RunDictionary.ParsedParameterFile import ParsedParameterFile
+
+    from compliant_spheres.harness.pipeline import prepare_case
+
+    scene = load_scene(project_root / "tutorials" / "fluidisedBed" / "scene.toml")
+    changed = replace(
+        scene,
+        numerics=replace(scene.numerics, momentum="face"),
+        parallel=replace(scene.parallel, ranks=2, method="hierarchical"),
+    )
+    case = prepare_case(changed, tmp_path / "bed")
+    pimple = ParsedParameterFile(str(case / "system" / "fvSolution"))["PIMPLE"]
+    assert pimple["faceMomentum"] in ("yes", True)
+    split = ParsedParameterFile(str(case / "system" / "decomposeParDict"))
+    assert (split["method"], split["numberOfSubdomains"], split["coeffs"]["order"]) == (
+        "hierarchical",
+        2,
+        "xyz",
+    )
+    assert str(split["coeffs"]["n"]).split() == ["(1", "2", "1)"]  # 30 × 200 cells: cut along the height
+    stock = ParsedParameterFile(str(prepare_case(scene, tmp_path / "stock") / "system" / "fvSolution"))
+    assert "faceMomentum" not in stock["PIMPLE"]

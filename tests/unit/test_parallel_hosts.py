@@ -159,4 +159,4 @@ def test_generated_decomposition_follows_the_scene(tmp_path: Path) -> None:
     written = ParsedParameterFile(str(case / "system" / "decomposeParDict"))
     assert (written["method"], written["numberOfSubdomains"]) == ("hierarchical", 2)
     assert str(written["coeffs"]["n"]).split() == ["(2", "1", "1)"] and written["coeffs"]["order"] == "xyz"
-    assert decompose_par_dict(3)["coeffs"]["n"] == "(1 3 1)"  # the fluidisedBed kind's slabs, as before
+    assert decompose_par_dict(3)["coeffs"]["n"] == "(1 3 1)"  # without the mesh: slabs across the gap

@@ -38,6 +38,7 @@ from ....openfoam.run import RunRecord, run_case
 from ...case_files import (
     LIBRARY,
     decompose_par_dict,
+    mesh_cells,
     model_coefficients,
     outer_correctors,
     time_step_controls,
@@ -318,7 +319,12 @@ def write_case(scene: Scene, case: Path) -> None:
     _set_inlet_velocity(Path(case), scene.flow.inlet_velocity)
     if n.adaptive:  # the example's own controlDict has a fixed step: the scene's adaptive one replaces it
         _edit(Path(case) / "system" / "controlDict", lambda content: content.update(time_step_controls(n)))
-    if n.outer_correctors is not None:
-        controls = outer_correctors(n)
+    controls = {
+        **(outer_correctors(n) if n.outer_correctors is not None else {}),
+        **({"faceMomentum": "yes"} if n.momentum == "face" else {}),
+    }
+    if controls:  # else the example's own PIMPLE, as Debian ships it
         _edit(Path(case) / "system" / "fvSolution", lambda content: content["PIMPLE"].update(controls))
-    write_dictionary(Path(case) / "system" / "decomposeParDict", decompose_par_dict(scene.parallel.ranks))
+    parallel = scene.parallel
+    split = decompose_par_dict(parallel.ranks, parallel.decomposition, mesh_cells(case))
+    write_dictionary(Path(case) / "system" / "decomposeParDict", split)
