@@ -209,7 +209,9 @@ def test_glass_plug_under_a_sheared_liquid(tmp_path: Path, foam_env: dict) -> No
     assert abs(depth - predicted) <= 3 * cell, (depth, predicted)
 
 
-@pytest.mark.parametrize("momentum", ["face", "cell"])
+@pytest.mark.parametrize(
+    "momentum", ["face", pytest.param("cell", marks=pytest.mark.long)]
+)  # cell: the contrast
 def test_a_plug_at_the_planned_stiffness_carries_its_weight_in_the_face_form(
     tmp_path: Path, foam_env: dict, momentum: str
 ) -> None:
