@@ -101,6 +101,30 @@ def test_a_folder_not_ours_is_never_written(tmp_path: Path, command: str, projec
         assert (user / "thesis.txt").read_text() == "years of work" and len(list(user.iterdir())) == 1
 
 
+def test_dem_compare_writes_only_into_its_own_set_folder(tmp_path: Path) -> None:
+    """`dem-compare --out d`: a folder with a user's file is refused by name before any DEM runs,
+    with --rerun too, and nothing in it changes; a set folder written before sets were marked (point
+    folders and the set's tables only) is adopted and marked."""
+    user = tmp_path / "d"
+    user.mkdir()
+    (user / "comparison.csv").write_text("my own table")
+    (user / "notes.txt").write_text("years of work")
+    before = snapshot(user)
+    for extra in ([], ["--rerun"], ["--no-run"]):
+        done = cli("dem-compare", "--out", user, "--kappa", "1e4", "--phi", "0.5", "--no-progress", *extra)
+        assert done.returncode == 2 and f"{user}: is not empty and was not created by compliant-spheres" in (
+            done.stderr
+        ), done.stderr
+        assert snapshot(user) == before
+    legacy = tmp_path / "legacy"
+    (legacy / "kappa1e+04_phi0.500").mkdir(parents=True)
+    (legacy / "kappa1e+04_phi0.500" / "point.json").write_text("{}")
+    (legacy / "comparison.md").write_text("an earlier table")
+    done = cli("dem-compare", "--out", legacy, "--kappa", "1e4", "--phi", "0.5", "--no-run", "--no-progress")
+    assert done.returncode == 1 and "0/1 points finished" in done.stdout, done.stderr  # read, none finished
+    assert (legacy / ".compliant-spheres").read_text() == "dem set\n"
+
+
 def test_marked_case_is_replaced_only_with_overwrite(tmp_path: Path, project_root: Path) -> None:
     """Our own case: refused without --overwrite, replaced with it; the marker says what it is."""
     scene, case = project_root / "tests" / "hard_cases" / "glass_jammed_shear.toml", tmp_path / "case"

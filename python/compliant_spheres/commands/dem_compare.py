@@ -48,7 +48,7 @@ def handle(args: argparse.Namespace) -> int:
     """Handle `dem-compare`."""
     from ..dem.compare import comparison_rows, write_comparison
     from ..dem.figures import dem_figures
-    from ..dem.grid import DEFAULT_KAPPAS, DEFAULT_PHIS, grid_points, run_grid
+    from ..dem.grid import DEFAULT_KAPPAS, DEFAULT_PHIS, claim_set_folder, grid_points, run_grid
     from ..dem.runner import sigterm_as_interrupt
 
     for name in ("kappa", "phi"):
@@ -56,6 +56,7 @@ def handle(args: argparse.Namespace) -> int:
             if not value > 0:
                 raise ValueError(f"--{name} {value!r} is out of range; admissible: > 0")
     overrides = {name: getattr(args, name) for name, _, _ in OVERRIDES if getattr(args, name) is not None}
+    claim_set_folder(args.out)  # the tables and figures are written there, even with --no-run
     points = grid_points(
         args.out,
         args.e,

@@ -9,6 +9,7 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
+from ..openfoam.folders import MARKER, claim, marked_as
 from ..scenes.scene_file import toml_value
 from .point import POINT_FILE, describe, read_results, run_point
 from .scene import DemScene, dem_scene_from_dict
@@ -30,6 +31,32 @@ class GridPoint:
     name: str
     folder: Path
     scene: DemScene
+
+
+# What a set's folder holds besides its points (write_comparison, dem_figures)
+SET_OUTPUTS = ("comparison.csv", "comparison.md")
+SET_FIGURES = ("fig*_dem.png", "figs5-7_*.png")
+
+
+def claim_set_folder(out: Path) -> Path:
+    """Make `out` the DEM set's folder: new, empty or marked as a DEM set (claim), or a set written
+    before sets were marked (only point folders, comparison tables and DEM figures), marked now.
+    Anything else is refused by name: nothing of the user's is overwritten."""
+    out = Path(out)
+    if out.is_dir() and marked_as(out) is None and any(out.iterdir()) and _only_set_outputs(out):
+        (out / MARKER).write_text("dem set\n")
+    return claim(out, "dem set", keep=True)
+
+
+def _only_set_outputs(out: Path) -> bool:
+    """Whether every entry of `out` is a DEM point's folder or one of the set's own outputs."""
+    for entry in out.iterdir():
+        if entry.is_dir() and not entry.is_symlink() and (entry / POINT_FILE).is_file():
+            continue
+        if entry.is_file() and (entry.name in SET_OUTPUTS or any(entry.match(g) for g in SET_FIGURES)):
+            continue
+        return False
+    return True
 
 
 def point_name(kappa: float, phi: float) -> str:
