@@ -209,9 +209,10 @@ def test_glass_plug_under_a_sheared_liquid(tmp_path: Path, foam_env: dict) -> No
     assert abs(depth - predicted) <= 3 * cell, (depth, predicted)
 
 
-@pytest.mark.parametrize(
-    "momentum", ["face", pytest.param("cell", marks=pytest.mark.long)]
-)  # cell: the contrast
+CELL_CONTRAST = pytest.param("cell", marks=pytest.mark.long)  # the defect the face form removes
+
+
+@pytest.mark.parametrize("momentum", ["face", CELL_CONTRAST])
 def test_a_plug_at_the_planned_stiffness_carries_its_weight_in_the_face_form(
     tmp_path: Path, foam_env: dict, momentum: str
 ) -> None:
