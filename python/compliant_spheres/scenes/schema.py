@@ -103,7 +103,7 @@ class Numerics:
     # cap or the slope jumps between two cells (a jammed bed's top) they differ, and a bed at rest holds
     # 1.6–2.6 times its weight. The face form takes one rAU per face for both: the plug under a sheared
     # liquid at the planner's E carries its weight to 2–3 %. Not the default: it changes a collapse's
-    # run-out by −4.6 % and a chute's T by 1 % (docs/hard-cases.md section 8)
+    # run-out by −4.6 %, a chute's T by 1 % and a silo's W by −28 % (docs/hard-cases.md section 8)
     momentum: str | None = None
 
     @property
