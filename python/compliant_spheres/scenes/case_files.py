@@ -267,6 +267,12 @@ def outer_correctors(numerics: Numerics) -> dict[str, Any]:
 ALPHA_MAX_ITERATIONS = 1000  # a cap only: 1-D columns need 6–13, the collapse's mesh more
 
 
+def momentum_form(numerics: Numerics) -> dict[str, Any]:
+    """PIMPLE's momentum form: nothing for the cell form (twoPhaseEulerFoam's pU, its default), or
+    faceMomentum yes (its pUf) for the scene's `momentum = "face"`."""
+    return {"faceMomentum": "yes"} if numerics.momentum == "face" else {}
+
+
 def fv_solution(numerics: Numerics, max_iterations: int = 50) -> dict[str, Any]:
     """system/fvSolution: capped iterations (uniform fields stall at round-off), pRef for the closed box."""
     smooth = {"solver": "smoothSolver", "smoother": "symGaussSeidel", "relTol": 0, "maxIter": max_iterations}
@@ -319,7 +325,7 @@ def fv_solution(numerics: Numerics, max_iterations: int = 50) -> dict[str, Any]:
         ),
         "PIMPLE": {
             **outer_correctors(numerics),
-            **({"faceMomentum": "yes"} if numerics.momentum == "face" else {}),
+            **momentum_form(numerics),
             "nCorrectors": 1,
             "nNonOrthogonalCorrectors": 0,
             "pRefCell": 0,

@@ -3,6 +3,8 @@
 At rest (u' = 0, ∇·u = 0: T = 0) the elastic pressure p_el = (π/8) E c of the contact network
 (c = φ − φc above φc with MODEL.md's sharp onset; model/network_onset.py) carries the weight:
 dp/dy = −(ρp − ρ_f) φ g, solved downwards from a bed top where p = 0. The scene's [flow] gives g.
+What a floor under such a bed carries is p less the viscous normal stress of its creep
+(floor_viscous_normal_stress; shearedBed's and siloDischarge's floor loads).
 """
 
 from __future__ import annotations
@@ -18,6 +20,14 @@ if TYPE_CHECKING:
     from ..schema import Scene
 
 GAS_CONSTANT = 8314.46  # J/(kmol K)
+
+
+def floor_viscous_normal_stress(
+    rho_p: float, alpha: np.ndarray, nut: np.ndarray, dv_dy: np.ndarray, du_dx: np.ndarray | float = 0.0
+) -> np.ndarray:
+    """The particles' viscous normal stress on a floor, ρp φ ν (2 ∂v/∂y − (2/3) ∇·u) [Pa]: MODEL.md's
+    ν = s/(ρp φ u') with no bulk viscosity, as twoPhaseEulerFoam applies it (−α ρ ν dev(2D))."""
+    return rho_p * alpha * nut * (2.0 * dv_dy - (2.0 / 3.0) * (du_dx + dv_dy))
 
 
 def fluid_density(scene: Scene) -> float:

@@ -40,6 +40,7 @@ from ...case_files import (
     decompose_par_dict,
     mesh_cells,
     model_coefficients,
+    momentum_form,
     outer_correctors,
     time_step_controls,
 )
@@ -321,7 +322,7 @@ def write_case(scene: Scene, case: Path) -> None:
         _edit(Path(case) / "system" / "controlDict", lambda content: content.update(time_step_controls(n)))
     controls = {
         **(outer_correctors(n) if n.outer_correctors is not None else {}),
-        **({"faceMomentum": "yes"} if n.momentum == "face" else {}),
+        **momentum_form(n),
     }
     if controls:  # else the example's own PIMPLE, as Debian ships it
         _edit(Path(case) / "system" / "fvSolution", lambda content: content["PIMPLE"].update(controls))

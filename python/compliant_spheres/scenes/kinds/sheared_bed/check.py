@@ -18,7 +18,7 @@ from typing import TYPE_CHECKING
 import numpy as np
 
 from ..couette import cell_centres_y
-from ..static_bed import fluid_density
+from ..static_bed import floor_viscous_normal_stress, fluid_density
 
 if TYPE_CHECKING:
     from ....openfoam.read import CaseFields
@@ -78,18 +78,12 @@ def check_plug(case: Path, scene: Scene, fields: CaseFields, tolerance: float = 
 
 def floor_load(scene: Scene, fields: CaseFields) -> float:
     """The floor's normal stress over the grains' buoyant weight per area: p in the bottom cell less
-    its viscous normal stress ρp φ ν (4/3) ∂v/∂y (v = 0 on the floor), the solver's traction there;
-    the weight is (ρp − ρf) g Σ φ Δy."""
+    its viscous normal stress (1-D: ∇·u = ∂v/∂y = v/(Δy/2), v = 0 on the floor), the solver's
+    traction there; the weight is (ρp − ρf) g Σ φ Δy."""
     cell = scene.flow.gap / scene.mesh.cells_across
-    order = np.argsort(cell_centres_y(scene))
-    bottom = order[0]
-    viscous = (
-        scene.material.rho_p
-        * fields.alpha[bottom]
-        * fields.nut[bottom]
-        * (4.0 / 3.0)
-        * fields.U[1][bottom]
-        / (0.5 * cell)
-    )
-    weight = (scene.material.rho_p - fluid_density(scene)) * scene.flow.g * fields.alpha.sum() * cell
+    bottom = np.argsort(cell_centres_y(scene))[0]
+    dv_dy = fields.U[1][bottom] / (0.5 * cell)
+    rho_p = scene.material.rho_p
+    viscous = floor_viscous_normal_stress(rho_p, fields.alpha[bottom], fields.nut[bottom], dv_dy)
+    weight = (rho_p - fluid_density(scene)) * scene.flow.g * fields.alpha.sum() * cell
     return float((fields.p[bottom] - viscous) / weight)

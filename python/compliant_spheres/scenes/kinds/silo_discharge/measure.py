@@ -31,7 +31,7 @@ from typing import TYPE_CHECKING
 import numpy as np
 
 from ....openfoam.read import read_fields, time_folders
-from ..static_bed import fluid_density, integrate_down
+from ..static_bed import floor_viscous_normal_stress, fluid_density, integrate_down
 from .case import SiloMesh, initial_alpha, silo_mesh
 from .run import FLUX_OBJECT
 
@@ -144,7 +144,7 @@ def floor_viscous_stress(
     u, v = velocity[0][bottom][order], velocity[1][bottom][order]
     dv_dy = v / (0.5 * mesh.cell)
     du_dx = np.gradient(u, x[order]) if u.size > 1 else np.zeros_like(u)
-    stress = rho_p * alpha[bottom][order] * nut[bottom][order] * (2.0 * dv_dy - (2.0 / 3.0) * (du_dx + dv_dy))
+    stress = floor_viscous_normal_stress(rho_p, alpha[bottom][order], nut[bottom][order], dv_dy, du_dx)
     return stress[np.argsort(order)]
 
 
